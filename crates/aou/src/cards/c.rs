@@ -1,0 +1,418 @@
+//! Cards C: vehicle motion. Title, C.2 parameters, and the motion the run
+//! uses: a unidirectional deceleration table (with ATB's integrated velocity
+//! and position), a spline fit (with the printed linear and angular time
+//! histories), or a half-sine. Also the "Vehicle Paths to Ground" page.
+
+use serde::{Deserialize, Serialize};
+
+use crate::cursor::{get, key_values, lookup, vec3, Cursor};
+use crate::error::{ReadError, Result};
+use crate::fortran::{field_real, fixed_fields, numbers};
+use crate::text::{Line, Span};
+
+/// Card C.2 as echoed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VehicleParams {
+    /// Vehicle yaw, pitch, roll, degrees.
+    pub yaw: f64,
+    pub pitch: f64,
+    pub roll: f64,
+    /// Initial velocity, UNITL/UNITT.
+    pub vips: f64,
+    /// Half-sine duration, UNITT.
+    pub vtime: f64,
+    /// Initial position, UNITL.
+    pub x0: [f64; 3],
+    /// 0 half-sine, > 0 table points, < 0 six-degree-of-freedom/spline options.
+    pub natab: i64,
+    /// Table start time and spacing, UNITT.
+    pub at0: f64,
+    pub adt: f64,
+    pub i1: i64,
+    pub i3: i64,
+    pub mseg: i64,
+    pub span: Span,
+}
+
+/// Which motion a vehicle has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VehicleKind {
+    Table,
+    Spline,
+    HalfSine,
+}
+
+/// One row of the unidirectional table: time in ms, deceleration in G (positive
+/// = deceleration along the vehicle's x), ATB's integrated velocity in
+/// UNITL/UNITT and position in UNITL.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PulseRow {
+    pub time_ms: f64,
+    pub acc_g: f64,
+    pub velocity: f64,
+    pub position: f64,
+    pub span: Span,
+}
+
+/// Spline-fit input (NATAB < 0, "Spline-Fit Tabular Input").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SplineInput {
+    pub ltype: i64,
+    pub lfit: i64,
+    pub npts: i64,
+    /// Initial linear position (UNITL) and angular position yaw/pitch/roll (deg).
+    pub initial_position: [f64; 3],
+    pub initial_angles_deg: [f64; 3],
+    /// Initial linear velocity (UNITL/UNITT) and angular velocity (deg/UNITT).
+    pub initial_velocity: [f64; 3],
+    pub initial_angular_velocity_deg: [f64; 3],
+    /// Input table: time (UNITT), linear deceleration x/y/z (G), angular
+    /// acceleration x/y/z (deg/UNITT²).
+    pub points: Vec<SplinePoint>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SplinePoint {
+    pub time: f64,
+    pub linear_decel_g: [f64; 3],
+    pub angular_acc_deg: [f64; 3],
+    pub span: Span,
+}
+
+/// A row of "Vehicle Linear Time History" (decelerations G, velocities
+/// UNITL/UNITT, displacements UNITL) or "Vehicle Angular Time History"
+/// (accelerations deg/UNITT², velocities deg/UNITT, displacements deg).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VehicleHistoryRow {
+    pub time_ms: f64,
+    pub acceleration: [f64; 3],
+    pub velocity: [f64; 3],
+    pub displacement: [f64; 3],
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Vehicle {
+    pub title: String,
+    pub kind: VehicleKind,
+    pub params: VehicleParams,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pulse: Vec<PulseRow>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spline: Option<SplineInput>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub linear_history: Vec<VehicleHistoryRow>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub angular_history: Vec<VehicleHistoryRow>,
+    pub span: Span,
+}
+
+/// "Vehicle Paths to Ground": vehicle segment, coordinate category, path.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VehiclePath {
+    pub vehicle_segment: i64,
+    pub coord: i64,
+    pub path: Vec<i64>,
+    pub span: Span,
+}
+
+const SECTION: &str = "Cards C";
+
+pub(crate) fn is_c(l: &Line<'_>) -> bool {
+    l.starts_page() && l.body_starts_with("Vehicle Deceleration Inputs")
+}
+
+pub(crate) fn is_paths(l: &Line<'_>) -> bool {
+    l.starts_page() && l.body_starts_with("Vehicle Paths to Ground")
+}
+
+/// From the `Vehicle Deceleration Inputs` page header through the vehicle's
+/// motion pages.
+pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<Vehicle> {
+    let head = cur.expect_line(SECTION, "the vehicle page")?;
+    cur.skip_furniture(&[]);
+    let tl = cur.expect_line(SECTION, "the vehicle title (card C.1)")?;
+    let title = tl.text(1, tl.bytes.len());
+    cur.skip_blank();
+    let hl = cur.expect_line(SECTION, "the C.2 header")?;
+    if !hl.contains("NATAB") {
+        return Err(ReadError::syntax(
+            hl.span(),
+            "the C.2 header (`Yaw Pitch Roll VIPS ... NATAB`)",
+            hl.to_text(),
+        ));
+    }
+    let vl = cur.expect_line(SECTION, "the C.2 values")?;
+    let v = numbers(vl.bytes).map_err(|(c, t)| {
+        ReadError::syntax(vl.span().at_column(c + 1), "14 numbers of card C.2", t)
+    })?;
+    if v.len() != 14 {
+        return Err(ReadError::syntax(
+            vl.span(),
+            format!("14 numbers of card C.2, found {}", v.len()),
+            vl.to_text(),
+        ));
+    }
+    let params = VehicleParams {
+        yaw: get(&v, 0),
+        pitch: get(&v, 1),
+        roll: get(&v, 2),
+        vips: get(&v, 3),
+        vtime: get(&v, 4),
+        x0: vec3(&v, 5),
+        natab: get(&v, 8) as i64,
+        at0: get(&v, 9),
+        adt: get(&v, 10),
+        i1: get(&v, 11) as i64,
+        i3: get(&v, 12) as i64,
+        mseg: get(&v, 13) as i64,
+        span: vl.span(),
+    };
+    let kind = match params.natab {
+        0 => VehicleKind::HalfSine,
+        n if n > 0 => VehicleKind::Table,
+        _ => VehicleKind::Spline,
+    };
+    let mut vehicle = Vehicle {
+        title,
+        kind,
+        params,
+        pulse: Vec::new(),
+        spline: None,
+        linear_history: Vec::new(),
+        angular_history: Vec::new(),
+        span: head.span(),
+    };
+    cur.skip_blank();
+    match cur.peek() {
+        Some(l) if l.contains("Unidirectional Vehicle Position Tables") => {
+            cur.advance();
+            vehicle.pulse = parse_table(cur);
+            let expected = vehicle.params.natab + (vehicle.params.natab + 1) % 2;
+            if vehicle.pulse.len() as i64 != expected
+                && vehicle.pulse.len() as i64 != vehicle.params.natab
+            {
+                cur.warn(
+                    l.span(),
+                    format!(
+                        "vehicle table has {} rows, NATAB = {} (expected {} after ATB makes it odd)",
+                        vehicle.pulse.len(),
+                        vehicle.params.natab,
+                        expected
+                    ),
+                );
+            }
+        }
+        Some(l) if l.contains("Spline-Fit Tabular Input") => {
+            cur.advance();
+            vehicle.spline = Some(parse_spline(cur, l.span())?);
+            parse_histories(cur, &mut vehicle);
+        }
+        _ => {}
+    }
+    Ok(vehicle)
+}
+
+fn parse_table(cur: &mut Cursor<'_>) -> Vec<PulseRow> {
+    let mut rows = Vec::new();
+    // Header: Time/Acc/Velocity/Position, units, blank.
+    while let Some(l) = cur.peek() {
+        if l.is_blank() || l.contains("(msec)") || l.contains("Velocity") {
+            cur.advance();
+        } else {
+            break;
+        }
+    }
+    loop {
+        let save = cur.pos;
+        cur.skip_furniture(&["Vehicle Deceleration Inputs"]);
+        let Some(l) = cur.peek() else { break };
+        // 2(F11.5, F10.2, F13.4, F13.5, 3X)
+        let f = fixed_fields(l.bytes, 0, &[11, 10, 13, 13, 3, 11, 10, 13, 13]);
+        let group = |k: usize| -> Option<PulseRow> {
+            let g = f.get(k..k + 4)?;
+            Some(PulseRow {
+                time_ms: field_real(g.first()?).ok()?,
+                acc_g: field_real(g.get(1)?).ok()?,
+                velocity: field_real(g.get(2)?).ok()?,
+                position: field_real(g.get(3)?).ok()?,
+                span: l.span(),
+            })
+        };
+        let tail_blank = f.get(4).is_none_or(|t| crate::text::trim(t).is_empty());
+        match group(0) {
+            Some(a) if tail_blank => {
+                rows.push(a);
+                if let Some(b) = group(5) {
+                    rows.push(b.clone());
+                    let last = rows.len() - 1;
+                    if let Some(r) = rows.get_mut(last) {
+                        r.span = r.span.at_column(51);
+                    }
+                }
+                cur.advance();
+            }
+            _ => {
+                cur.pos = save;
+                break;
+            }
+        }
+    }
+    rows.sort_by(|a, b| a.time_ms.total_cmp(&b.time_ms));
+    rows
+}
+
+fn parse_spline(cur: &mut Cursor<'_>, span: Span) -> Result<SplineInput> {
+    cur.skip_blank();
+    let ll = cur.expect_line(SECTION, "LTYPE/LFIT/NPTS of the spline-fit input")?;
+    let kv = key_values(ll.bytes);
+    let need = |k: &str| {
+        lookup(&kv, k)
+            .ok_or_else(|| ReadError::syntax(ll.span(), format!("`{k} = value`"), ll.to_text()))
+    };
+    let (ltype, lfit, npts) = (
+        need("LTYPE")? as i64,
+        need("LFIT")? as i64,
+        need("NPTS")? as i64,
+    );
+    let mut pos = Vec::new();
+    let mut vel = Vec::new();
+    // Two label lines each followed by a `X= .. Y= .. Z= ..` line.
+    for target in [&mut pos, &mut vel] {
+        cur.skip_blank();
+        let _label = cur.expect_line(SECTION, "the spline initial-condition label")?;
+        let kl = cur.expect_line(SECTION, "the spline initial conditions")?;
+        *target = key_values(kl.bytes).into_iter().map(|(_, v)| v).collect();
+    }
+    let mut spline = SplineInput {
+        ltype,
+        lfit,
+        npts,
+        initial_position: vec3(&pos, 0),
+        initial_angles_deg: vec3(&pos, 3),
+        initial_velocity: vec3(&vel, 0),
+        initial_angular_velocity_deg: vec3(&vel, 3),
+        points: Vec::new(),
+        span,
+    };
+    // Input data pages.
+    loop {
+        cur.skip_furniture(&[]);
+        let Some(l) = cur.peek() else { break };
+        if l.contains("Spline-Fit Input Data for")
+            || l.contains("Linear Deceleration")
+            || l.contains("Time(")
+        {
+            cur.advance();
+            continue;
+        }
+        match numbers(l.bytes) {
+            Ok(v) if v.len() == 7 => {
+                spline.points.push(SplinePoint {
+                    time: get(&v, 0),
+                    linear_decel_g: vec3(&v, 1),
+                    angular_acc_deg: vec3(&v, 4),
+                    span: l.span(),
+                });
+                cur.advance();
+            }
+            _ => break,
+        }
+    }
+    if spline.points.len() as i64 != npts {
+        cur.warn(
+            span,
+            format!(
+                "spline input lists {} points, NPTS = {npts}",
+                spline.points.len()
+            ),
+        );
+    }
+    Ok(spline)
+}
+
+/// "Vehicle Linear Time History" and "Vehicle Angular Time History" pages.
+fn parse_histories(cur: &mut Cursor<'_>, vehicle: &mut Vehicle) {
+    let mut which: Option<bool> = None; // Some(true) linear, Some(false) angular
+    loop {
+        let Some(l) = cur.peek() else { break };
+        if l.is_blank()
+            || crate::cursor::is_bare_page_header(&l, &[])
+            || crate::cursor::is_bare_tag(&l)
+        {
+            cur.advance();
+            continue;
+        }
+        if l.contains("Vehicle Linear Time History") {
+            which = Some(true);
+            cur.advance();
+            continue;
+        }
+        if l.contains("Vehicle Angular Time History") {
+            which = Some(false);
+            cur.advance();
+            continue;
+        }
+        let is_header = l.contains("(msec)")
+            || l.contains("Time ") && l.contains("Accel")
+            || l.body_starts_with("MSEG");
+        if which.is_some() && (is_header || l.contains("Decelerations") || l.contains("MSEG =")) {
+            cur.advance();
+            continue;
+        }
+        let Some(linear) = which else { break };
+        match numbers(l.bytes) {
+            Ok(v) if v.len() == 10 => {
+                let row = VehicleHistoryRow {
+                    time_ms: get(&v, 0),
+                    acceleration: vec3(&v, 1),
+                    velocity: vec3(&v, 4),
+                    displacement: vec3(&v, 7),
+                    span: l.span(),
+                };
+                if linear {
+                    vehicle.linear_history.push(row);
+                } else {
+                    vehicle.angular_history.push(row);
+                }
+                cur.advance();
+            }
+            _ => break,
+        }
+    }
+}
+
+/// "Vehicle Paths to Ground" page.
+pub(crate) fn parse_paths(cur: &mut Cursor<'_>) -> Vec<VehiclePath> {
+    cur.advance();
+    let mut out = Vec::new();
+    while let Some(l) = cur.peek() {
+        if l.starts_page() {
+            break;
+        }
+        let is_prose = l.contains("ground (inertial)")
+            || l.contains("coord category")
+            || l.contains("accelerometer data")
+            || l.contains("Vehicle Path to Ground")
+            || l.contains("VEH   GRND");
+        if l.is_blank() || is_prose {
+            cur.advance();
+            continue;
+        }
+        match numbers(l.bytes) {
+            Ok(v) if v.len() >= 2 => {
+                out.push(VehiclePath {
+                    vehicle_segment: get(&v, 0) as i64,
+                    coord: get(&v, 1) as i64,
+                    path: v.iter().skip(2).map(|x| *x as i64).collect(),
+                    span: l.span(),
+                });
+                cur.advance();
+            }
+            _ => break,
+        }
+    }
+    out
+}

@@ -1,0 +1,332 @@
+//! The whole file: [`AouFile`] and [`read`], which walks the pages and hands
+//! each section to the parser of its card group.
+
+use serde::{Deserialize, Serialize};
+
+use crate::cards::a::{self, Header};
+use crate::cards::b::{self, Body, ConvergenceInput, Joint, JointSpring, JointViscous, Segment};
+use crate::cards::c::{self, Vehicle, VehiclePath};
+use crate::cards::d::{self, AdditionalEllipsoid, ContactCounts, Plane, SpringDamper, Symmetry};
+use crate::cards::e::{self, ForceFunction};
+use crate::cards::f::{self, Harness, PlaneContact, SegmentContact};
+use crate::cards::g::{self, InitialConditions, TimeHistoryRequest};
+use crate::cursor::{Cursor, Warning};
+use crate::error::{ReadError, Result};
+use crate::run::{self, ConvergenceFailure, CpuTime, InjuryResults, RunFiles, Snapshot};
+use crate::text::{split_lines, Line, Span};
+use crate::th::{self, TablePage};
+
+/// Lines the reader did not understand, kept verbatim with their place.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UnparsedBlock {
+    pub span: Span,
+    /// Where the block sits: `input echo` (Cards A–G) or `run output`.
+    pub region: String,
+    pub lines: Vec<String>,
+}
+
+/// What the reader noticed: integrator convergence failures and warnings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Diagnostics {
+    pub convergence_failures: Vec<ConvergenceFailure>,
+    /// Each warning as one line, `page P, line L: message`.
+    pub warnings: Vec<String>,
+    /// The same warnings with structured spans.
+    pub warning_details: Vec<Warning>,
+}
+
+/// An ATB `.aou` file read into typed structures. Field names and shapes are
+/// the JSON contract documented in `docs/model.md`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AouFile {
+    pub header: Header,
+    pub bodies: Vec<Body>,
+    pub segments: Vec<Segment>,
+    pub joints: Vec<Joint>,
+    pub joint_springs: Vec<JointSpring>,
+    pub joint_viscous: Vec<JointViscous>,
+    pub convergence_inputs: Vec<ConvergenceInput>,
+    pub vehicles: Vec<Vehicle>,
+    pub vehicle_paths: Vec<VehiclePath>,
+    pub contact_counts: Option<ContactCounts>,
+    pub planes: Vec<Plane>,
+    pub ellipsoids: Vec<AdditionalEllipsoid>,
+    pub symmetry: Option<Symmetry>,
+    pub spring_dampers: Vec<SpringDamper>,
+    pub functions: Vec<ForceFunction>,
+    pub plane_contacts: Vec<PlaneContact>,
+    pub segment_contacts: Vec<SegmentContact>,
+    pub harness: Option<Harness>,
+    pub initial_conditions: InitialConditions,
+    pub time_history_requests: Vec<TimeHistoryRequest>,
+    pub run_files: Option<RunFiles>,
+    pub snapshots: Vec<Snapshot>,
+    pub injury: Vec<InjuryResults>,
+    pub cpu: Option<CpuTime>,
+    /// Time-history pages printed inside the `.aou` (`Page: NN.pp`).
+    pub table_pages: Vec<TablePage>,
+    pub diagnostics: Diagnostics,
+    pub unparsed: Vec<UnparsedBlock>,
+    /// Line number of the first line after the input echo (the run-files
+    /// section), 0 when not found.
+    pub echo_end_line: u32,
+}
+
+impl AouFile {
+    pub fn function(&self, number: i64) -> Option<&ForceFunction> {
+        // A later definition replaces an earlier one (INPUT_FUNCTIONS).
+        self.functions.iter().rev().find(|f| f.number == number)
+    }
+
+    pub fn plane(&self, number: i64) -> Option<&Plane> {
+        self.planes.iter().find(|p| p.number == number)
+    }
+
+    pub fn segment(&self, index: i64) -> Option<&Segment> {
+        self.segments.iter().find(|s| s.index == index)
+    }
+
+    pub fn joint(&self, index: i64) -> Option<&Joint> {
+        self.joints.iter().find(|j| j.index == index)
+    }
+
+    /// Name of segment `index`: a body segment's symbol, or `VEH` style names
+    /// of vehicle segments (index > NSEG) when a MAIN3D print names them.
+    pub fn segment_name(&self, index: i64) -> Option<String> {
+        if let Some(s) = self.segment(index) {
+            return Some(s.symbol.clone());
+        }
+        self.snapshots
+            .iter()
+            .flat_map(|s| s.tables.iter())
+            .flat_map(|t| t.rows.iter())
+            .find(|r| r.index == index)
+            .map(|r| r.symbol.clone())
+    }
+
+    /// The sum of all segment weights, in force units.
+    pub fn total_weight(&self) -> f64 {
+        self.segments.iter().map(|s| s.weight).sum()
+    }
+}
+
+/// Default maximum input size (256 MiB).
+pub const DEFAULT_MAX_INPUT: u64 = 256 * 1024 * 1024;
+
+/// Read a whole `.aou` from its bytes.
+///
+/// Fails when the bytes are not an ATB listing (`ReadError::NotAtbOutput`),
+/// when Cards A is missing, when a line of a known layout does not hold what
+/// the layout requires, or when the file ends inside the input echo (the
+/// model would be incomplete). A file that ends during the run's output
+/// reads, with a warning (the run did not finish or the file was cut).
+pub fn read(input: &[u8]) -> Result<AouFile> {
+    read_with_limit(input, DEFAULT_MAX_INPUT)
+}
+
+pub fn read_with_limit(input: &[u8], max: u64) -> Result<AouFile> {
+    if input.len() as u64 > max {
+        return Err(ReadError::TooLarge {
+            size: input.len() as u64,
+            limit: max,
+        });
+    }
+    if looks_binary(input) {
+        return Err(ReadError::NotAtbOutput {
+            reason: "the file is binary (control bytes outside text)".into(),
+        });
+    }
+    let lines = split_lines(input);
+    let mut cur = Cursor::new(&lines);
+    let header = a::parse(&mut cur)?;
+    let mut doc = Builder::default();
+    let mut in_echo = true;
+    let mut pending: Vec<Line<'_>> = Vec::new();
+    while let Some(l) = cur.peek() {
+        if l.is_blank()
+            || crate::cursor::is_bare_page_header(&l, &[])
+            || crate::cursor::is_bare_tag(&l)
+        {
+            cur.advance();
+            continue;
+        }
+        let before = cur.pos;
+        let claimed = dispatch(&mut cur, &l, &mut doc, &mut in_echo)?;
+        if claimed && cur.pos > before {
+            let echo = in_echo_of(&pending, doc.echo_end_line);
+            flush(&mut pending, &mut doc.unparsed, echo);
+            continue;
+        }
+        // Not understood: keep it.
+        pending.push(l);
+        cur.pos = before + 1;
+    }
+    let echo = in_echo_of(&pending, doc.echo_end_line);
+    flush(&mut pending, &mut doc.unparsed, echo);
+    let _ = in_echo;
+    let mut file = doc.finish(header, cur.warnings);
+    crate::resolve::resolve(&mut file);
+    Ok(file)
+}
+
+fn in_echo_of(pending: &[Line<'_>], echo_end: u32) -> bool {
+    pending
+        .first()
+        .is_some_and(|l| echo_end == 0 || l.number < echo_end)
+}
+
+fn flush(pending: &mut Vec<Line<'_>>, out: &mut Vec<UnparsedBlock>, echo: bool) {
+    if let Some(first) = pending.first() {
+        out.push(UnparsedBlock {
+            span: first.span(),
+            region: if echo {
+                "input echo".into()
+            } else {
+                "run output".into()
+            },
+            lines: pending.iter().map(|l| l.to_text()).collect(),
+        });
+    }
+    pending.clear();
+}
+
+/// Text files hold printable bytes, line ends, tabs, form feeds and the
+/// NUL runs ATB writes for blank names; anything else in quantity is binary.
+fn looks_binary(input: &[u8]) -> bool {
+    let sample = input.get(..input.len().min(64 * 1024)).unwrap_or(input);
+    let control = sample
+        .iter()
+        .filter(|b| **b < 0x20 && !matches!(b, b'\n' | b'\r' | b'\t' | 0x0c | 0))
+        .count();
+    let nul = sample.iter().filter(|b| **b == 0).count();
+    control * 100 > sample.len().max(1) || nul * 10 > sample.len().max(1)
+}
+
+#[derive(Default)]
+struct Builder {
+    bcards: b::BCards,
+    vehicles: Vec<Vehicle>,
+    vehicle_paths: Vec<VehiclePath>,
+    contact_counts: Option<ContactCounts>,
+    planes: Vec<Plane>,
+    ellipsoids: Vec<AdditionalEllipsoid>,
+    symmetry: Option<Symmetry>,
+    spring_dampers: Vec<SpringDamper>,
+    functions: Vec<ForceFunction>,
+    plane_contacts: Vec<PlaneContact>,
+    segment_contacts: Vec<SegmentContact>,
+    harness: Option<Harness>,
+    initial: InitialConditions,
+    requests: Vec<TimeHistoryRequest>,
+    run_files: Option<RunFiles>,
+    snapshots: Vec<Snapshot>,
+    injury: Vec<InjuryResults>,
+    cpu: Option<CpuTime>,
+    table_pages: Vec<TablePage>,
+    convergence: Vec<ConvergenceFailure>,
+    unparsed: Vec<UnparsedBlock>,
+    echo_end_line: u32,
+}
+
+impl Builder {
+    fn finish(self, header: Header, warnings: Vec<Warning>) -> AouFile {
+        AouFile {
+            header,
+            bodies: self.bcards.bodies,
+            segments: self.bcards.segments,
+            joints: self.bcards.joints,
+            joint_springs: self.bcards.joint_springs,
+            joint_viscous: self.bcards.joint_viscous,
+            convergence_inputs: self.bcards.convergence_inputs,
+            vehicles: self.vehicles,
+            vehicle_paths: self.vehicle_paths,
+            contact_counts: self.contact_counts,
+            planes: self.planes,
+            ellipsoids: self.ellipsoids,
+            symmetry: self.symmetry,
+            spring_dampers: self.spring_dampers,
+            functions: self.functions,
+            plane_contacts: self.plane_contacts,
+            segment_contacts: self.segment_contacts,
+            harness: self.harness,
+            initial_conditions: self.initial,
+            time_history_requests: self.requests,
+            run_files: self.run_files,
+            snapshots: self.snapshots,
+            injury: self.injury,
+            cpu: self.cpu,
+            table_pages: self.table_pages,
+            diagnostics: Diagnostics {
+                convergence_failures: self.convergence,
+                warnings: warnings.iter().map(|w| w.to_string()).collect(),
+                warning_details: warnings,
+            },
+            unparsed: self.unparsed,
+            echo_end_line: self.echo_end_line,
+        }
+    }
+}
+
+/// Hand the section that starts at `l` to its parser. Returns whether one
+/// claimed it.
+fn dispatch(
+    cur: &mut Cursor<'_>,
+    l: &Line<'_>,
+    doc: &mut Builder,
+    in_echo: &mut bool,
+) -> Result<bool> {
+    if b::is_b1(l) {
+        b::parse_b1_b2(cur, &mut doc.bcards)?;
+    } else if b::is_b3(l) {
+        b::parse_b3(cur, &mut doc.bcards)?;
+    } else if b::is_b4(l) {
+        b::parse_b4(cur, &mut doc.bcards)?;
+    } else if b::is_b5(l) {
+        b::parse_b5(cur, &mut doc.bcards)?;
+    } else if b::is_b6(l) {
+        b::parse_b6(cur, &mut doc.bcards)?;
+    } else if c::is_c(l) {
+        doc.vehicles.push(c::parse(cur)?);
+    } else if c::is_paths(l) {
+        doc.vehicle_paths.extend(c::parse_paths(cur));
+    } else if d::is_d1(l) {
+        doc.contact_counts = Some(d::parse_d1(cur)?);
+    } else if d::is_d2(l) {
+        d::parse_d2(cur, &mut doc.planes)?;
+    } else if d::is_d5(l) {
+        d::parse_d5(cur, &mut doc.ellipsoids);
+    } else if d::is_d7(l) {
+        doc.symmetry = d::parse_d7(cur);
+    } else if d::is_d8(l) {
+        d::parse_d8(cur, &mut doc.spring_dampers);
+    } else if e::is_e(l) {
+        doc.functions.push(e::parse(cur)?);
+    } else if f::is_f(l) {
+        f::parse(cur, &mut doc.plane_contacts, &mut doc.segment_contacts)?;
+    } else if f::is_f8(l) {
+        doc.harness = Some(f::parse_f8(cur)?);
+    } else if g::is_g(l) {
+        g::parse(cur, &mut doc.initial);
+    } else if g::is_h(l) {
+        g::parse_h(cur, &mut doc.requests, &mut doc.initial.notes);
+    } else if run::is_run_files(l) {
+        *in_echo = false;
+        doc.echo_end_line = l.number;
+        doc.run_files = Some(run::parse_run_files(cur));
+    } else if run::is_convergence(l) {
+        if let Some(c) = run::parse_convergence(cur) {
+            doc.convergence.push(c);
+        }
+    } else if run::is_snapshot(l) {
+        doc.snapshots.extend(run::parse_snapshot(cur));
+    } else if run::is_injury(l) || run::is_postprocessor_controls(l) {
+        doc.injury.extend(run::parse_injury(cur));
+    } else if run::is_cpu(l) {
+        doc.cpu = run::parse_cpu(cur);
+    } else if th::is_table_page(l) {
+        doc.table_pages.push(th::parse_page(cur)?);
+    } else {
+        return Ok(false);
+    }
+    Ok(true)
+}

@@ -1,0 +1,85 @@
+//! # atb-aou: read ATB V.3 `.aou` output files
+//!
+//! ATB (Articulated Total Body) prints its input cards back at the head of
+//! every `.aou` listing, then the run's output. This crate reads the whole
+//! listing into typed, serde-serialisable structures that remember where each
+//! value stood, so that a finding built on them can say "page 13, line 407".
+//!
+//! Principal types:
+//! - [`AouFile`], returned by [`read`]: the model of one file.
+//! - [`Header`] (banner and Cards A), [`Segment`] and [`Joint`] (Cards B),
+//!   [`Vehicle`] (Cards C), [`Plane`] (Cards D), [`ForceFunction`] (Cards E,
+//!   with [`ForceFunction::eval`] reproducing ATB's evaluation rules),
+//!   [`PlaneContact`] and [`SegmentContact`] (Cards F).
+//! - [`Span`]: 1-based line and printed page of a value.
+//! - [`ReadError`]: why a file could not be read, with its place.
+//!
+//! One module per card group: [`cards::a`] … [`cards::g`], [`run`] for what
+//! follows the echo, [`th`] for time-history pages.
+//!
+//! ```
+//! let text = include_bytes!("../../../fixtures/minimal.aou");
+//! let file = atb_aou::read(text)?;
+//! assert_eq!(file.header.units.length, "IN.");
+//! let f13 = file.function(13).expect("function 13");
+//! assert_eq!(f13.eval(0.1), 5.0); // a tabulated point
+//! assert_eq!(f13.eval(9.0), 4000.0); // held at the last ordinate
+//! let c = &file.plane_contacts[0];
+//! println!("plane {} vs segment {} at {}", c.plane, c.contact_segment, c.span);
+//! # Ok::<(), atb_aou::ReadError>(())
+//! ```
+
+pub mod cards;
+mod cursor;
+pub mod document;
+pub mod error;
+pub mod fortran;
+mod resolve;
+pub mod run;
+pub mod text;
+pub mod th;
+
+pub use cards::a::{Header, Units};
+pub use cards::b::{Body, Joint, Segment};
+pub use cards::c::{PulseRow, Vehicle, VehicleKind};
+pub use cards::d::Plane;
+pub use cards::e::{ForceFunction, FunctionKind, FunctionPart};
+pub use cards::f::{slot_roles, PlaneContact, SegmentContact, SlotRole};
+pub use cursor::Warning;
+pub use document::{read, read_with_limit, AouFile, Diagnostics, UnparsedBlock, DEFAULT_MAX_INPUT};
+pub use error::ReadError;
+pub use text::Span;
+
+/// Read a file from disk (see [`read`]).
+pub fn read_path(path: impl AsRef<std::path::Path>) -> Result<AouFile, PathError> {
+    let path = path.as_ref();
+    let meta = std::fs::metadata(path)
+        .map_err(|e| PathError::Io(path.display().to_string(), e.to_string()))?;
+    if meta.is_dir() {
+        return Err(PathError::Io(
+            path.display().to_string(),
+            "is a directory, not a file".into(),
+        ));
+    }
+    if meta.len() > DEFAULT_MAX_INPUT {
+        return Err(PathError::Read(
+            path.display().to_string(),
+            ReadError::TooLarge {
+                size: meta.len(),
+                limit: DEFAULT_MAX_INPUT,
+            },
+        ));
+    }
+    let bytes = std::fs::read(path)
+        .map_err(|e| PathError::Io(path.display().to_string(), e.to_string()))?;
+    read(&bytes).map_err(|e| PathError::Read(path.display().to_string(), e))
+}
+
+/// [`read_path`]'s error: the file could not be opened, or not read as ATB output.
+#[derive(Debug, thiserror::Error)]
+pub enum PathError {
+    #[error("{0}: {1}")]
+    Io(String, String),
+    #[error("{0}: {1}")]
+    Read(String, ReadError),
+}

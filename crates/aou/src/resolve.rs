@@ -1,0 +1,188 @@
+//! Cross-references after reading: every F card names planes, segments and
+//! functions that exist, counts agree with the D.1 and B.1 echo, echoed
+//! titles agree with the definitions. A mismatch is a warning with its span,
+//! never a failure: the user must see the file as ATB printed it.
+
+use crate::cursor::Warning;
+use crate::document::AouFile;
+use crate::text::Span;
+
+pub(crate) fn resolve(file: &mut AouFile) {
+    let mut w: Vec<Warning> = Vec::new();
+    let mut warn = |span: Span, message: String| w.push(Warning { message, span });
+
+    if let Some(b) = file.bodies.first() {
+        if b.segment_count != file.segments.len() as i64 {
+            warn(
+                b.span,
+                format!(
+                    "B.1 states {} segments, {} are printed",
+                    b.segment_count,
+                    file.segments.len()
+                ),
+            );
+        }
+        if b.joint_count != file.joints.len() as i64 {
+            warn(
+                b.span,
+                format!(
+                    "B.1 states {} joints, {} are printed",
+                    b.joint_count,
+                    file.joints.len()
+                ),
+            );
+        }
+    }
+    if let Some(c) = &file.contact_counts {
+        if c.npl != file.planes.len() as i64 {
+            warn(
+                c.span,
+                format!(
+                    "D.1 states NPL = {}, {} planes are printed",
+                    c.npl,
+                    file.planes.len()
+                ),
+            );
+        }
+        if c.nelp != file.ellipsoids.len() as i64 {
+            warn(
+                c.span,
+                format!(
+                    "D.1 states NELP = {}, {} additional ellipsoids are printed",
+                    c.nelp,
+                    file.ellipsoids.len()
+                ),
+            );
+        }
+        if c.nsd != file.spring_dampers.len() as i64 {
+            warn(
+                c.span,
+                format!(
+                    "D.1 states NSD = {}, {} spring-dampers are printed",
+                    c.nsd,
+                    file.spring_dampers.len()
+                ),
+            );
+        }
+    }
+    for (k, p) in file.planes.iter().enumerate() {
+        if p.number != k as i64 + 1 {
+            warn(
+                p.span,
+                format!(
+                    "plane {} is printed in position {} (ATB requires them in order)",
+                    p.number,
+                    k + 1
+                ),
+            );
+        }
+    }
+    let nseg = file.segments.len() as i64;
+    let nveh = file.vehicles.len().max(1) as i64;
+    let seg_ok = |s: i64| s >= 1 && s <= nseg + nveh;
+    let mut odd_segments: std::collections::BTreeMap<i64, (Span, usize)> =
+        std::collections::BTreeMap::new();
+    let fn_ok = |n: i64| n == 0 || file.functions.iter().any(|f| f.number == n.abs());
+    for c in &file.plane_contacts {
+        match file.planes.iter().find(|p| p.number == c.plane) {
+            None => warn(
+                c.span,
+                format!("F.1 contact names plane {}, which is not defined", c.plane),
+            ),
+            Some(p) if !c.echo.first.is_empty() && p.name.trim_end() != c.echo.first.trim_end() => {
+                warn(
+                    c.echo.span,
+                    format!(
+                        "F.1 echo names plane {} {:?}, D.2 names it {:?}",
+                        c.plane, c.echo.first, p.name
+                    ),
+                )
+            }
+            _ => {}
+        }
+        for s in [c.attached_segment, c.contact_segment] {
+            if !seg_ok(s) {
+                odd_segments.entry(s).or_insert((c.span, 0)).1 += 1;
+            }
+        }
+        for n in c.functions {
+            if !fn_ok(n) {
+                warn(
+                    c.span,
+                    format!("F.1 contact names function {n}, which is not defined"),
+                );
+            }
+        }
+        if c.functions[4] == 0 {
+            warn(
+                c.span,
+                "F.1 contact has no friction function (ATB stops with code 105)".into(),
+            );
+        }
+    }
+    for c in &file.segment_contacts {
+        for s in [c.segment, c.contact_segment] {
+            if !seg_ok(s) {
+                odd_segments.entry(s).or_insert((c.span, 0)).1 += 1;
+            }
+        }
+        for n in c.functions {
+            if !fn_ok(n) {
+                warn(
+                    c.span,
+                    format!("F.3 contact names function {n}, which is not defined"),
+                );
+            }
+        }
+    }
+    for (s, (span, n)) in odd_segments {
+        warn(
+            span,
+            format!(
+                "{n} contact card(s) name segment {s}, which is neither a body segment (1..={nseg}) nor one of the \
+                 {nveh} vehicle segment(s) after them; ATB's meaning of it is not established (first use here)"
+            ),
+        );
+    }
+    for j in &file.joints {
+        if j.parent < 0 || j.parent > nseg || j.child > nseg {
+            warn(
+                j.span,
+                format!(
+                    "joint {} joins segments {} and {}, outside 0..={nseg}",
+                    j.index, j.parent, j.child
+                ),
+            );
+        }
+    }
+    // Convergence failures name segments by symbol; resolve unique ones.
+    for f in &mut file.diagnostics.convergence_failures {
+        let mut m = file.segments.iter().filter(|s| s.symbol == f.segment);
+        if let (Some(s), None) = (m.next(), m.next()) {
+            f.segment_index = Some(s.index);
+        }
+    }
+    if file.cpu.is_none() {
+        let last = file.unparsed.last().map(|u| u.span).unwrap_or_default();
+        warn(
+            last,
+            "no `Elapsed CPU Time` page: the run did not finish or the file is cut short".into(),
+        );
+    }
+    let mut seen = std::collections::HashSet::new();
+    for f in &file.functions {
+        if !seen.insert(f.number) {
+            warn(
+                f.span,
+                format!(
+                    "function {} is defined again; ATB uses the later definition",
+                    f.number
+                ),
+            );
+        }
+    }
+    file.diagnostics
+        .warnings
+        .extend(w.iter().map(|x| x.to_string()));
+    file.diagnostics.warning_details.extend(w);
+}

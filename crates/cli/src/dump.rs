@@ -1,0 +1,182 @@
+//! `atb-audit dump FILE [--format json|text]`.
+
+use std::io::Write;
+use std::path::Path;
+
+use atb_aou::{AouFile, FunctionPart};
+
+use crate::{DumpFormat, Fatal};
+
+pub fn run(path: &Path, format: DumpFormat, out: &mut dyn Write) -> Result<u8, Fatal> {
+    let file = atb_aou::read_path(path)?;
+    match format {
+        DumpFormat::Json => {
+            serde_json::to_writer_pretty(&mut *out, &file)?;
+            writeln!(out)?;
+        }
+        DumpFormat::Text => text(&file, path, out)?,
+    }
+    Ok(0)
+}
+
+fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
+    let h = &f.header;
+    let u = &h.units;
+    writeln!(out, "{}", path.display())?;
+    writeln!(
+        out,
+        "  program      {} ({})",
+        h.program_version, h.program_line
+    )?;
+    writeln!(out, "  date         {}", h.date)?;
+    writeln!(out, "  description  {}", h.description[0])?;
+    writeln!(out, "               {}", h.description[1])?;
+    writeln!(
+        out,
+        "  units        length {}  mass {}  time {}",
+        u.length, u.mass, u.time
+    )?;
+    writeln!(
+        out,
+        "  gravity      ({}, {}, {}) {}/{}²   G = {}",
+        h.gravity[0], h.gravity[1], h.gravity[2], u.length, u.time, h.g
+    )?;
+    writeln!(
+        out,
+        "  integration  NSTEPS {}  DT {} {}  H0 {}  HMAX {}  HMIN {}  (run length {} {})",
+        h.nsteps,
+        h.dt,
+        u.time,
+        h.h0,
+        h.hmax,
+        h.hmin,
+        h.run_length(),
+        u.time
+    )?;
+    for b in &f.bodies {
+        writeln!(
+            out,
+            "  subject      {:?}: {} segments, {} joints ({})",
+            b.title, b.segment_count, b.joint_count, b.span
+        )?;
+    }
+    writeln!(out, "  total weight {:.3} {}", f.total_weight(), u.mass)?;
+    for v in &f.vehicles {
+        writeln!(
+            out,
+            "  vehicle      {:?}: {:?}, NATAB {}, {} table rows ({})",
+            v.title,
+            v.kind,
+            v.params.natab,
+            v.pulse.len(),
+            v.span
+        )?;
+    }
+    writeln!(out, "\nplanes ({})", f.planes.len())?;
+    for p in &f.planes {
+        let [a, b, c] = p.points;
+        writeln!(
+            out,
+            "  {:3} {:20}  P1 {:?}  P2 {:?}  P3 {:?}  ({})",
+            p.number, p.name, a, b, c, p.span
+        )?;
+    }
+    writeln!(out, "\nfunctions ({})", f.functions.len())?;
+    for func in &f.functions {
+        let desc = match func.parts.first() {
+            Some(FunctionPart::Constant { value, .. }) => format!("constant {value}"),
+            Some(FunctionPart::Polynomial { coefficients, .. }) => {
+                format!("polynomial {coefficients:?}")
+            }
+            Some(FunctionPart::Table { points, .. }) => format!("table of {} points", points.len()),
+            None => "no parts".into(),
+        };
+        let second = if func.parts.len() > 1 {
+            " + second part"
+        } else {
+            ""
+        };
+        writeln!(
+            out,
+            "  {:3} {:20}  D0 {} |D1| {}  {desc}{second}  ({})",
+            func.number,
+            func.title,
+            func.d[0],
+            func.d[1].abs(),
+            func.span
+        )?;
+    }
+    writeln!(out, "\nplane contacts ({})", f.plane_contacts.len())?;
+    for c in &f.plane_contacts {
+        writeln!(
+            out,
+            "  plane {:3} (on {:3}) vs segment {:3} {:4} ellipsoid {:4}  functions {:?}  NX {}  out {}  ({})",
+            c.plane,
+            c.attached_segment,
+            c.contact_segment,
+            f.segment_name(c.contact_segment).unwrap_or_default(),
+            c.ellipsoid,
+            c.functions,
+            c.option,
+            c.output,
+            c.span
+        )?;
+    }
+    writeln!(out, "\nsegment contacts ({})", f.segment_contacts.len())?;
+    for c in &f.segment_contacts {
+        writeln!(
+            out,
+            "  segment {:3} ell {:3} vs segment {:3} ell {:3}  functions {:?}  out {}  ({})",
+            c.segment,
+            c.ellipsoid,
+            c.contact_segment,
+            c.other_ellipsoid,
+            c.functions,
+            c.output,
+            c.span
+        )?;
+    }
+    if let Some(rf) = &f.run_files {
+        writeln!(out, "\nrun files ({})", rf.span)?;
+        if let Some(b) = &rf.time_history_base {
+            writeln!(out, "  time-history base {b}")?;
+        }
+        for a in &rf.time_history_files {
+            writeln!(out, "  .t{}–.t{}  {}", a.first_unit, a.last_unit, a.kind)?;
+        }
+    }
+    let d = &f.diagnostics;
+    writeln!(out, "\ndiagnostics")?;
+    writeln!(
+        out,
+        "  convergence failures {}",
+        d.convergence_failures.len()
+    )?;
+    if let (Some(first), Some(last)) = (
+        d.convergence_failures.first(),
+        d.convergence_failures.last(),
+    ) {
+        writeln!(
+            out,
+            "    first at {} s on {} ({}), last at {} s",
+            first.time_s, first.segment, first.span, last.time_s
+        )?;
+    }
+    writeln!(out, "  time-history pages {}", f.table_pages.len())?;
+    writeln!(out, "  warnings {}", d.warnings.len())?;
+    for w in &d.warnings {
+        writeln!(out, "    {w}")?;
+    }
+    writeln!(out, "  unparsed blocks {}", f.unparsed.len())?;
+    for b in &f.unparsed {
+        writeln!(
+            out,
+            "    {} ({}, {} lines): {}",
+            b.span,
+            b.region,
+            b.lines.len(),
+            b.lines.first().map(|s| s.trim()).unwrap_or("")
+        )?;
+    }
+    Ok(())
+}
