@@ -1,0 +1,95 @@
+//! `atb-audit dump`: exit codes and messages.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_atb-audit"))
+}
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn corpus() -> Option<PathBuf> {
+    let dir = std::env::var_os("ATB_CORPUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo().join("../shared/atb/corpus"));
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        eprintln!(
+            "NOTICE: ATB corpus not found at {}; corpus tests skipped",
+            dir.display()
+        );
+        None
+    }
+}
+
+fn run(args: &[&std::ffi::OsStr]) -> (i32, String, String) {
+    let out = bin().args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+#[test]
+fn dump_json_of_a_fixture() {
+    let p = repo().join("fixtures/minimal.aou");
+    let (code, out, err) = run(&[
+        "dump".as_ref(),
+        p.as_os_str(),
+        "--format".as_ref(),
+        "json".as_ref(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["segments"][0]["weight"], 30.5);
+    assert_eq!(v["plane_contacts"][1]["ellipsoid"], -3);
+}
+
+#[test]
+fn dump_text_of_sled() {
+    let Some(c) = corpus() else { return };
+    let (code, out, _) = run(&["dump".as_ref(), c.join("sled/sledout.aou").as_os_str()]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("units        length IN.  mass LB.  time SEC."),
+        "{out}"
+    );
+    assert!(out.contains("2 BACK PANEL.  13 DEGR"), "{out}");
+    assert!(out.contains("unparsed blocks 0"), "{out}");
+}
+
+#[test]
+fn not_an_aou_exits_2_with_one_line() {
+    let dir = std::env::temp_dir().join(format!("atb-audit-dump-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let empty = dir.join("empty.aou");
+    std::fs::write(&empty, b"").unwrap();
+    let binary = dir.join("binary.aou");
+    std::fs::write(&binary, (0u8..=255).cycle().take(4096).collect::<Vec<u8>>()).unwrap();
+    let mut cases = vec![
+        (empty.clone(), "the file is empty".to_string()),
+        (binary.clone(), "binary".to_string()),
+        (dir.join("missing.aou"), "No such file".to_string()),
+        (dir.clone(), "is a directory".to_string()),
+    ];
+    if let Some(c) = corpus() {
+        cases.push((c.join("sled/sled.ain"), "no ATB banner on page 1".into()));
+    }
+    for (path, want) in cases {
+        let (code, out, err) = run(&["dump".as_ref(), path.as_os_str()]);
+        assert_eq!(code, 2, "{}: {err}", path.display());
+        assert!(out.is_empty());
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains(want.as_str()), "{}: {err}", path.display());
+        assert!(
+            err.contains(&path.display().to_string()),
+            "message names the file: {err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
