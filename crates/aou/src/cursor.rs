@@ -40,20 +40,12 @@ impl<'a> Cursor<'a> {
         self.lines.get(self.pos).copied()
     }
 
-    pub fn peek_at(&self, offset: usize) -> Option<Line<'a>> {
-        self.lines.get(self.pos + offset).copied()
-    }
-
     pub fn advance(&mut self) -> Option<Line<'a>> {
         let l = self.peek();
         if l.is_some() {
             self.pos += 1;
         }
         l
-    }
-
-    pub fn at_end(&self) -> bool {
-        self.pos >= self.lines.len()
     }
 
     pub fn last_line_number(&self) -> u32 {
@@ -88,15 +80,6 @@ impl<'a> Cursor<'a> {
                 break;
             }
         }
-    }
-
-    /// The next line that is not blank, without consuming anything.
-    pub fn peek_nonblank(&self) -> Option<Line<'a>> {
-        self.lines
-            .get(self.pos..)?
-            .iter()
-            .find(|l| !l.is_blank())
-            .copied()
     }
 
     /// Error for a file that ends inside a section of the input echo.

@@ -237,6 +237,7 @@ pub fn numbers(b: &[u8]) -> Result<Vec<f64>, (usize, String)> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
 

@@ -1,5 +1,7 @@
 //! Issue 2 acceptance: real values from the real corpus files.
 
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
+
 mod support;
 
 use atb_aou::{FunctionKind, FunctionPart, VehicleKind};

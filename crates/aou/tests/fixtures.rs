@@ -2,6 +2,8 @@
 //! fixtures/tools/make_fixtures.py): every card group, CRLF and NUL bytes,
 //! run-together fields, truncation.
 
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
+
 mod support;
 
 use atb_aou::{FunctionPart, ReadError, VehicleKind};

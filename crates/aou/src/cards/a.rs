@@ -124,15 +124,16 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<Header> {
     let date = decode(trim(a_line.cols(1, tag_at)));
 
     // Lines up to the UNITL line hold the two description lines.
-    let units_rel = cur.lines[cur.pos..]
+    let rest = cur.lines.get(cur.pos..).unwrap_or(&[]);
+    let units_rel = rest
         .iter()
         .take(12)
         .position(|l| l.contains("UNITL"))
         .ok_or_else(|| cur.truncated(SECTION, "the UNITL/UNITM/UNITT line (card A.3)"))?;
-    let between = &cur.lines[cur.pos..cur.pos + units_rel];
-    let description = if between.len() == 5 {
+    let between = rest.get(..units_rel).unwrap_or(&[]);
+    let description = if let [_, d1, d2, _, _] = between {
         // Printed layout: blank, comment 1, comment 2, blank, blank.
-        [between[1].text(1, 81), between[2].text(1, 81)]
+        [d1.text(1, 81), d2.text(1, 81)]
     } else {
         let mut d = between
             .iter()

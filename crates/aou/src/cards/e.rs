@@ -289,14 +289,13 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<ForceFunction> {
         ));
     }
     let dl = cur.expect_line(SECTION, &format!("D0..D4 of {what}"))?;
-    let d = read_fixed(&dl, &[15; 5]).ok_or_else(|| {
+    let d: [f64; 5] = read_fixed_n(&dl).ok_or_else(|| {
         ReadError::syntax(
             dl.span(),
             format!("five values D0..D4 (5F15.4) of {what}"),
             dl.to_text(),
         )
     })?;
-    let d: [f64; 5] = [d[0], d[1], d[2], d[3], d[4]];
     let mut f = ForceFunction {
         number,
         title,
@@ -369,6 +368,10 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<ForceFunction> {
     Ok(f)
 }
 
+fn read_fixed_n<const N: usize>(l: &Line<'_>) -> Option<[f64; N]> {
+    read_fixed(l, &[15; N]).and_then(|v| <[f64; N]>::try_from(v).ok())
+}
+
 fn read_fixed(l: &Line<'_>, widths: &[usize]) -> Option<Vec<f64>> {
     let fields = fixed_fields(l.bytes, 0, widths);
     let fixed: Option<Vec<f64>> = fields.iter().map(|f| field_real(f).ok()).collect();
@@ -395,7 +398,7 @@ fn parse_polynomial(cur: &mut Cursor<'_>, what: &str) -> Result<FunctionPart> {
         ));
     }
     let cl = cur.expect_line(SECTION, &format!("the polynomial coefficients of {what}"))?;
-    let c = read_fixed(&cl, &[15; 6]).ok_or_else(|| {
+    let c: [f64; 6] = read_fixed_n(&cl).ok_or_else(|| {
         ReadError::syntax(
             cl.span(),
             format!("six coefficients (6F15.6) of {what}"),
@@ -403,7 +406,7 @@ fn parse_polynomial(cur: &mut Cursor<'_>, what: &str) -> Result<FunctionPart> {
         )
     })?;
     Ok(FunctionPart::Polynomial {
-        coefficients: [c[0], c[1], c[2], c[3], c[4], c[5]],
+        coefficients: c,
         span: cl.span(),
     })
 }
@@ -437,9 +440,9 @@ fn parse_table(cur: &mut Cursor<'_>, pl: &Line<'_>, what: &str) -> Result<Functi
                 format!("{what} declares {declared} points, {} read", points.len()),
             ));
         };
-        match read_fixed(&l, &[15, 15]) {
+        match read_fixed_n::<2>(&l) {
             Some(v) => {
-                points.push([v[0], v[1]]);
+                points.push(v);
                 spans.push(l.span());
                 cur.advance();
             }
@@ -463,6 +466,7 @@ fn parse_table(cur: &mut Cursor<'_>, pl: &Line<'_>, what: &str) -> Result<Functi
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
 

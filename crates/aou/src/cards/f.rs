@@ -165,8 +165,6 @@ pub struct Harness {
     pub span: Span,
 }
 
-const SECTION: &str = "Cards F.1";
-
 pub(crate) fn is_f(l: &Line<'_>) -> bool {
     l.starts_page() && l.body_starts_with("Allowed Contacts and Associated Functions")
 }
@@ -419,6 +417,7 @@ pub(crate) fn parse_f8(cur: &mut Cursor<'_>) -> Result<Harness> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
 
