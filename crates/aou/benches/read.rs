@@ -39,6 +39,25 @@ fn bench(c: &mut Criterion) {
             |b, bytes| b.iter(|| memchr::memchr_iter(b'\n', std::hint::black_box(bytes)).count()),
         );
     }
+    if let Ok(bytes) = std::fs::read(dir.join("2657/2657_4.t31")) {
+        g.throughput(Throughput::Bytes(bytes.len() as u64));
+        g.bench_with_input(
+            BenchmarkId::new("tnn", "2657/2657_4.t31"),
+            &bytes,
+            |b, bytes| {
+                b.iter(|| {
+                    atb_aou::read_time_histories(std::hint::black_box(bytes), "2657_4.t31")
+                        .0
+                        .len()
+                })
+            },
+        );
+        g.bench_with_input(
+            BenchmarkId::new("line_count_floor", "2657/2657_4.t31"),
+            &bytes,
+            |b, bytes| b.iter(|| memchr::memchr_iter(b'\n', std::hint::black_box(bytes)).count()),
+        );
+    }
     g.finish();
 }
 

@@ -14,7 +14,15 @@ use crate::cursor::{Cursor, Warning};
 use crate::error::{ReadError, Result};
 use crate::run::{self, ConvergenceFailure, CpuTime, InjuryResults, RunFiles, Snapshot};
 use crate::text::{split_lines, Line, Span};
-use crate::th::{self, TablePage};
+use crate::th::{self, TablePage, TimeSeries};
+
+/// A companion `.tNN` file announced by the run-files section.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Companion {
+    pub unit: u32,
+    pub file: String,
+    pub found: bool,
+}
 
 /// Lines the reader did not understand, kept verbatim with their place.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -63,8 +71,15 @@ pub struct AouFile {
     pub snapshots: Vec<Snapshot>,
     pub injury: Vec<InjuryResults>,
     pub cpu: Option<CpuTime>,
-    /// Time-history pages printed inside the `.aou` (`Page: NN.pp`).
+    /// Time-history pages printed inside the `.aou` (`Page: NN.pp`), as read;
+    /// their rows are in `time_histories`.
+    #[serde(skip)]
     pub table_pages: Vec<TablePage>,
+    /// Every time-history series: those printed inside the `.aou` and those
+    /// of the companion `.tNN` files found beside it.
+    pub time_histories: Vec<TimeSeries>,
+    /// Companion files the run announced, and whether they were found.
+    pub companions: Vec<Companion>,
     pub diagnostics: Diagnostics,
     pub unparsed: Vec<UnparsedBlock>,
     /// Line number of the first line after the input echo (the run-files
@@ -73,6 +88,85 @@ pub struct AouFile {
 }
 
 impl AouFile {
+    /// The series of time-history unit `unit`.
+    pub fn series(&self, unit: u32) -> Option<&TimeSeries> {
+        self.time_histories.iter().find(|s| s.unit == unit)
+    }
+
+    /// Look for the companion `.tNN` files announced by the run-files section
+    /// in `dir`, read those present, attach their series, and warn once about
+    /// those missing (a user often receives the `.aou` alone).
+    pub fn attach_companions(&mut self, dir: &std::path::Path) {
+        let Some(rf) = &self.run_files else { return };
+        let Some(base) = rf.time_history_base.clone() else {
+            return;
+        };
+        let units = rf.announced_units();
+        let span = rf.span;
+        let mut missing = Vec::new();
+        let first_new = self.time_histories.len();
+        for unit in units {
+            let name = format!("{base}.t{unit}");
+            let candidates = [name.clone(), format!("{base}.T{unit}")];
+            let found = candidates.iter().map(|n| dir.join(n)).find(|p| p.is_file());
+            match found.map(|p| std::fs::read(&p)) {
+                Some(Ok(bytes)) => {
+                    let (series, w) = th::read_time_histories(&bytes, &name);
+                    for s in series {
+                        if s.unit != unit {
+                            self.warn(
+                                s.source.span,
+                                format!("{name} holds unit {} (expected {unit})", s.unit),
+                            );
+                        }
+                        self.time_histories.push(s);
+                    }
+                    for x in w {
+                        self.warn(x.span, format!("{name}: {}", x.message));
+                    }
+                    self.companions.push(Companion {
+                        unit,
+                        file: name,
+                        found: true,
+                    });
+                }
+                Some(Err(e)) => {
+                    self.warn(span, format!("{name}: cannot be read: {e}"));
+                    self.companions.push(Companion {
+                        unit,
+                        file: name,
+                        found: false,
+                    });
+                }
+                None => {
+                    missing.push(name.clone());
+                    self.companions.push(Companion {
+                        unit,
+                        file: name,
+                        found: false,
+                    });
+                }
+            }
+        }
+        if !missing.is_empty() {
+            self.warn(
+                span,
+                format!(
+                    "{} announced time-history file(s) not found beside the .aou: {}",
+                    missing.len(),
+                    missing.join(", ")
+                ),
+            );
+        }
+        crate::resolve::link_series(self, first_new);
+    }
+
+    pub(crate) fn warn(&mut self, span: Span, message: String) {
+        let w = Warning { message, span };
+        self.diagnostics.warnings.push(w.to_string());
+        self.diagnostics.warning_details.push(w);
+    }
+
     pub fn function(&self, number: i64) -> Option<&ForceFunction> {
         // A later definition replaces an earlier one (INPUT_FUNCTIONS).
         self.functions.iter().rev().find(|f| f.number == number)
@@ -124,7 +218,16 @@ pub fn read(input: &[u8]) -> Result<AouFile> {
     read_with_limit(input, DEFAULT_MAX_INPUT)
 }
 
+/// [`read`], naming the file in the series' `source` (e.g. `sledout.aou`).
+pub fn read_named(input: &[u8], name: &str) -> Result<AouFile> {
+    read_impl(input, DEFAULT_MAX_INPUT, name)
+}
+
 pub fn read_with_limit(input: &[u8], max: u64) -> Result<AouFile> {
+    read_impl(input, max, "<input>")
+}
+
+fn read_impl(input: &[u8], max: u64, name: &str) -> Result<AouFile> {
     if input.len() as u64 > max {
         return Err(ReadError::TooLarge {
             size: input.len() as u64,
@@ -164,8 +267,13 @@ pub fn read_with_limit(input: &[u8], max: u64) -> Result<AouFile> {
     let echo = in_echo_of(&pending, doc.echo_end_line);
     flush(&mut pending, &mut doc.unparsed, echo);
     let _ = in_echo;
-    let mut file = doc.finish(header, cur.warnings);
+    let mut warnings = cur.warnings;
+    let (series, w) = th::build_series(&doc.table_pages, name);
+    warnings.extend(w);
+    let mut file = doc.finish(header, warnings);
+    file.time_histories = series;
     crate::resolve::resolve(&mut file);
+    crate::resolve::link_series(&mut file, 0);
     Ok(file)
 }
 
@@ -256,6 +364,8 @@ impl Builder {
             injury: self.injury,
             cpu: self.cpu,
             table_pages: self.table_pages,
+            time_histories: Vec::new(),
+            companions: Vec::new(),
             diagnostics: Diagnostics {
                 convergence_failures: self.convergence,
                 warnings: warnings.iter().map(|w| w.to_string()).collect(),

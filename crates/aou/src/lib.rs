@@ -46,11 +46,16 @@ pub use cards::d::Plane;
 pub use cards::e::{ForceFunction, FunctionKind, FunctionPart};
 pub use cards::f::{slot_roles, PlaneContact, SegmentContact, SlotRole};
 pub use cursor::Warning;
-pub use document::{read, read_with_limit, AouFile, Diagnostics, UnparsedBlock, DEFAULT_MAX_INPUT};
+pub use document::{
+    read, read_named, read_with_limit, AouFile, Companion, Diagnostics, UnparsedBlock,
+    DEFAULT_MAX_INPUT,
+};
 pub use error::ReadError;
 pub use text::Span;
+pub use th::{read_time_histories, Column, SeriesItem, SeriesKind, TimeSeries};
 
-/// Read a file from disk (see [`read`]).
+/// Read a file from disk (see [`read`]) with the companion `.tNN` files
+/// its run-files section announces, when they are beside it.
 pub fn read_path(path: impl AsRef<std::path::Path>) -> Result<AouFile, PathError> {
     let path = path.as_ref();
     let meta = std::fs::metadata(path)
@@ -72,7 +77,21 @@ pub fn read_path(path: impl AsRef<std::path::Path>) -> Result<AouFile, PathError
     }
     let bytes = std::fs::read(path)
         .map_err(|e| PathError::Io(path.display().to_string(), e.to_string()))?;
-    read(&bytes).map_err(|e| PathError::Read(path.display().to_string(), e))
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let mut file =
+        read_named(&bytes, &name).map_err(|e| PathError::Read(path.display().to_string(), e))?;
+    if let Some(dir) = path.parent() {
+        let dir = if dir.as_os_str().is_empty() {
+            std::path::Path::new(".")
+        } else {
+            dir
+        };
+        file.attach_companions(dir);
+    }
+    Ok(file)
 }
 
 /// [`read_path`]'s error: the file could not be opened, or not read as ATB output.

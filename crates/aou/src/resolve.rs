@@ -186,3 +186,98 @@ pub(crate) fn resolve(file: &mut AouFile) {
         .extend(w.iter().map(|x| x.to_string()));
     file.diagnostics.warning_details.extend(w);
 }
+
+/// Link series items to the model: a plane-contact column group to its F.1
+/// card, an H.9 series to its joint. Mismatches are warnings. Only series
+/// from index `from` on are linked (companions are attached later).
+pub(crate) fn link_series(file: &mut AouFile, from: usize) {
+    use crate::th::SeriesItem;
+    let mut w: Vec<Warning> = Vec::new();
+    let planes = file.planes.clone();
+    let contacts = file.plane_contacts.clone();
+    let joints = file.joints.clone();
+    let segments = file.segments.clone();
+    for s in file.time_histories.iter_mut().skip(from) {
+        for item in &mut s.items {
+            match item {
+                SeriesItem::PlaneContact {
+                    panel,
+                    panel_name,
+                    segment,
+                    segment_name,
+                    ellipsoid,
+                    contact,
+                    ..
+                } => {
+                    *contact = contacts.iter().position(|c| {
+                        c.plane == *panel
+                            && c.contact_segment == *segment
+                            && c.ellipsoid.abs() == ellipsoid.abs()
+                    });
+                    if contacts.is_empty() {
+                        continue;
+                    }
+                    match contact {
+                        None => w.push(Warning {
+                            message: format!(
+                                "unit {}: contact panel {panel} vs segment {segment} ellipsoid {ellipsoid} has no F.1 card",
+                                s.unit
+                            ),
+                            span: s.source.span,
+                        }),
+                        Some(_) => {
+                            if let Some(p) = planes.iter().find(|p| p.number == *panel) {
+                                if p.name.trim_end() != panel_name.trim_end() {
+                                    w.push(Warning {
+                                        message: format!(
+                                            "unit {}: panel {panel} is named {panel_name:?} here and {:?} on card D.2",
+                                            s.unit, p.name
+                                        ),
+                                        span: s.source.span,
+                                    });
+                                }
+                            }
+                            if let Some(g) = segments.iter().find(|g| g.index == *segment) {
+                                if g.symbol != *segment_name {
+                                    w.push(Warning {
+                                        message: format!(
+                                            "unit {}: segment {segment} is named {segment_name:?} here and {:?} on card B.2",
+                                            s.unit, g.symbol
+                                        ),
+                                        span: s.source.span,
+                                    });
+                                }
+                            }
+                        }
+                    }
+                }
+                SeriesItem::JointForce {
+                    name, on, joint, ..
+                } => {
+                    let m: Vec<_> = joints
+                        .iter()
+                        .filter(|j| j.symbol == *name)
+                        .filter(|j| {
+                            segments
+                                .iter()
+                                .any(|g| g.index == j.child && g.symbol == *on)
+                        })
+                        .collect();
+                    match m.as_slice() {
+                        [j] => *joint = Some(j.index),
+                        [] if !joints.is_empty() => w.push(Warning {
+                            message: format!("unit {}: no joint {name:?} acting on segment {on:?} in the B.3 echo", s.unit),
+                            span: s.source.span,
+                        }),
+                        _ => {}
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    file.diagnostics
+        .warnings
+        .extend(w.iter().map(|x| x.to_string()));
+    file.diagnostics.warning_details.extend(w);
+}

@@ -162,7 +162,21 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
             first.time_s, first.segment, first.span, last.time_s
         )?;
     }
-    writeln!(out, "  time-history pages {}", f.table_pages.len())?;
+    writeln!(out, "\ntime histories ({})", f.time_histories.len())?;
+    for s in &f.time_histories {
+        writeln!(
+            out,
+            "  unit {:3} {:50} {:4} rows  {} ({})",
+            s.unit,
+            s.title,
+            s.time_ms.len(),
+            s.source.file,
+            s.source.span
+        )?;
+    }
+    for c in f.companions.iter().filter(|c| !c.found) {
+        writeln!(out, "  announced but not found: {}", c.file)?;
+    }
     writeln!(out, "  warnings {}", d.warnings.len())?;
     for w in &d.warnings {
         writeln!(out, "    {w}")?;

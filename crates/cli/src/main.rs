@@ -9,6 +9,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 
 mod dump;
+mod series;
 
 #[derive(Parser)]
 #[command(
@@ -35,6 +36,17 @@ enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: DumpFormat,
     },
+    /// Print time-history series: a list, or one unit as CSV (one header row naming units).
+    Series {
+        /// A .aou file (embedded tables and companion .tNN files) or a .tNN file.
+        file: std::path::PathBuf,
+        /// The time-history unit (21, 22, ...; the NN of .tNN).
+        #[arg(long)]
+        unit: Option<u32>,
+        /// Write CSV instead of a summary.
+        #[arg(long)]
+        csv: bool,
+    },
 }
 
 /// A failure that ends the command with exit code 2 and a one-line message.
@@ -52,10 +64,13 @@ fn main() -> ExitCode {
     let mut out = stdout.lock();
     let result = match cli.command {
         Command::Dump { file, format } => dump::run(&file, format, &mut out),
+        Command::Series { file, unit, csv } => series::run(&file, unit, csv, &mut out),
     };
     let _ = out.flush();
     match result {
         Ok(code) => ExitCode::from(code),
+        // A reader that closed the pipe (`| head`) is not an error.
+        Err(Fatal(msg)) if msg.contains("Broken pipe") => ExitCode::SUCCESS,
         Err(Fatal(msg)) => {
             let one_line = msg.replace('\n', " ");
             eprintln!("atb-audit: {one_line}");

@@ -93,3 +93,46 @@ fn not_an_aou_exits_2_with_one_line() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn series_csv_has_one_header_row_with_units() {
+    let Some(c) = corpus() else { return };
+    let (code, out, err) = run(&[
+        "series".as_ref(),
+        c.join("2657/2657_4.aou").as_os_str(),
+        "--unit".as_ref(),
+        "31".as_ref(),
+        "--csv".as_ref(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let mut lines = out.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with("time (ms),panel 2 Floor_2 vs RF: Deflection (IN.),panel 2 Floor_2 vs RF: Normal Force (LB.)"), "{header}");
+    assert_eq!(header.split(',').count(), 15);
+    assert_eq!(
+        lines.next().unwrap(),
+        "0,0.101,101.15,5.06,101.27,-0.815,-0.643,-3.42,-0.157,0,0,0,0,0,0"
+    );
+    assert_eq!(out.lines().count(), 502);
+    // The .t31 read on its own gives the same rows.
+    let (code2, out2, _) = run(&[
+        "series".as_ref(),
+        c.join("2657/2657_4.t31").as_os_str(),
+        "--csv".as_ref(),
+    ]);
+    assert_eq!(code2, 0);
+    assert_eq!(out2.lines().nth(1), out.lines().nth(1));
+}
+
+#[test]
+fn series_of_a_missing_unit_exits_2() {
+    let Some(c) = corpus() else { return };
+    let (code, _, err) = run(&[
+        "series".as_ref(),
+        c.join("sled/sledout.aou").as_os_str(),
+        "--unit".as_ref(),
+        "99".as_ref(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("units present: 21, 22"), "{err}");
+}
