@@ -612,6 +612,53 @@ fn start_series(page: &TablePage, body: &Body<'_>, file: &str) -> (TimeSeries, L
                 scale: vec![1.0; 7],
             }
         }
+        SeriesKind::SegmentContact => {
+            // SSF(1:10): `2F9.3, 3F9.2, 3F8.3, 2X, 3F8.3` (FORMAT.md §4.5). The
+            // heading and the meaning of the second vector are not confirmed.
+            s.items = vec![SeriesItem::Other {
+                label: s
+                    .heading
+                    .first()
+                    .map(|h| h.trim().to_string())
+                    .unwrap_or_default(),
+            }];
+            let len = units.get(1).cloned().unwrap_or_default();
+            let force = units.get(2).cloned().unwrap_or_default();
+            for (n, u) in [
+                ("Deflection", &len),
+                ("Normal Force", &force),
+                ("Friction Force", &force),
+                ("Resultant Force", &force),
+                ("Vector 1 X", &len),
+                ("Vector 1 Y", &len),
+                ("Vector 1 Z", &len),
+                ("Vector 2 X", &len),
+                ("Vector 2 Y", &len),
+                ("Vector 2 Z", &len),
+            ] {
+                s.columns.push(Column {
+                    name: n.into(),
+                    unit: u.clone(),
+                    item: Some(0),
+                });
+            }
+            Layout::Fixed {
+                per_item: vec![
+                    (0, 9),
+                    (0, 9),
+                    (0, 9),
+                    (0, 9),
+                    (0, 8),
+                    (0, 8),
+                    (0, 8),
+                    (2, 8),
+                    (0, 8),
+                    (0, 8),
+                ],
+                items: 1,
+                scale: vec![1.0; 10],
+            }
+        }
         _ => {
             // Generic (and kinds typed by column count only): one column per
             // number of the first data row, named by position, with the unit
