@@ -8,6 +8,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
+mod check;
 mod dump;
 mod series;
 
@@ -35,6 +36,18 @@ enum Command {
         file: std::path::PathBuf,
         #[arg(long, value_enum, default_value = "text")]
         format: DumpFormat,
+    },
+    /// Audit a .aou file: a checklist of findings with evidence. Exit 1 when a check fails.
+    Check {
+        file: std::path::PathBuf,
+        /// The Δv the case claims, with its unit: 8.5mph, 12kph, 3.8m/s, 150in/s.
+        #[arg(long)]
+        claimed_dv: Option<String>,
+        /// TOML file overriding thresholds (see docs/checks.md).
+        #[arg(long)]
+        config: Option<std::path::PathBuf>,
+        #[arg(long, value_enum, default_value = "text")]
+        format: check::CheckFormat,
     },
     /// Print time-history series: a list, or one unit as CSV (one header row naming units).
     Series {
@@ -64,6 +77,18 @@ fn main() -> ExitCode {
     let mut out = stdout.lock();
     let result = match cli.command {
         Command::Dump { file, format } => dump::run(&file, format, &mut out),
+        Command::Check {
+            file,
+            claimed_dv,
+            config,
+            format,
+        } => check::run(
+            &file,
+            claimed_dv.as_deref(),
+            config.as_deref(),
+            format,
+            &mut out,
+        ),
         Command::Series { file, unit, csv } => series::run(&file, unit, csv, &mut out),
     };
     let _ = out.flush();

@@ -1,0 +1,100 @@
+//! `function.example_fingerprint`: functions in the case that are copies of
+//! functions shipped with ATB's example decks — identical at print
+//! precision, scaled by one factor (a 900 lb/in polynomial where the example
+//! has 1 000), or on the same table abscissas with other values.
+//!
+//! Why: the example deck models a thinly cushioned sled seat, not any real
+//! vehicle's seat; a case that reuses its F2/F3 pair inherits its rate
+//! behaviour without anyone having measured it (the paper's Figures 12–13).
+
+use super::fname;
+use crate::checklist::fmt_num;
+use crate::fingerprint::{best_match, library, Match};
+use crate::{Ctx, Evidence, Finding, Item, Status};
+
+pub fn check(ctx: &Ctx<'_>) -> Item {
+    let mut item = Item::new(
+        "function.example_fingerprint",
+        "Functions copied from ATB's example decks",
+        "ATB is distributed with example decks whose force functions describe the example's own \
+         test fixture. A case function that equals one of them (or is one of them times a factor) was \
+         almost certainly copied, not measured; the reviewer should ask for the measurement behind it.",
+    );
+    let lib = library();
+    let f = ctx.file;
+    let used = |n: i64| {
+        f.plane_contacts
+            .iter()
+            .map(|c| c.functions)
+            .chain(f.segment_contacts.iter().map(|c| c.functions))
+            .any(|fs| fs.iter().any(|m| m.abs() == n))
+    };
+    for g in &f.functions {
+        let Some((m, l)) = best_match(g, &lib) else {
+            continue;
+        };
+        let (what, status) = match m {
+            Match::Identical => ("identical to".to_string(), Status::Warn),
+            Match::Scaled(k) => (
+                format!("{}× (one scale factor on every value of)", fmt_num(k)),
+                Status::Warn,
+            ),
+            Match::SameTablePoints => (
+                "on the same table points as, with other values than,".to_string(),
+                Status::Info,
+            ),
+        };
+        let status = if used(g.number) { status } else { Status::Info };
+        let mut ev = vec![
+            Evidence::text("case function", fname(g), g.span),
+            Evidence::text(
+                "example function",
+                format!("function {} {:?} of the {}", l.number, l.title, l.example),
+                g.span,
+            ),
+            Evidence::text(
+                "match",
+                match m {
+                    Match::Identical => "identical",
+                    Match::Scaled(_) => "scaled",
+                    Match::SameTablePoints => "same table points",
+                },
+                g.span,
+            ),
+        ];
+        if let Match::Scaled(k) = m {
+            ev.push(Evidence::num("scale factor", k, "", g.d_span));
+        }
+        ev.push(Evidence::text(
+            "used by a contact",
+            if used(g.number) { "yes" } else { "no" },
+            g.span,
+        ));
+        let summary = format!(
+            "{} is {what} function {} {:?} of the {}",
+            fname(g),
+            l.number,
+            l.title,
+            l.example
+        );
+        item.add(Finding {
+            subject: fname(g),
+            status,
+            summary,
+            evidence: ev,
+        });
+    }
+    item.summary = if item.findings.is_empty() {
+        "no function matches the example library".into()
+    } else {
+        item.findings
+            .iter()
+            .map(|f| f.summary.clone())
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
+    if item.findings.is_empty() {
+        item.status = Status::Pass;
+    }
+    item
+}
