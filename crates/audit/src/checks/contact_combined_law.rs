@@ -263,22 +263,28 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
     item.summary = if item.findings.is_empty() {
         "no contact uses the rate-dependent law (no negative function numbers in slots 2–4)".into()
     } else {
-        let bad: Vec<&str> = item
-            .findings
-            .iter()
-            .filter(|f| f.status == Status::Fail)
-            .map(|f| f.subject.as_str())
-            .collect();
-        format!(
-            "{} contacts use the rate-dependent law; {} fail: {}",
-            item.findings.len(),
-            bad.len(),
-            if bad.is_empty() {
-                "none".to_string()
-            } else {
-                bad.join("; ")
-            }
-        )
+        let list = |st: Status| -> Vec<&str> {
+            item.findings
+                .iter()
+                .filter(|f| f.status == st)
+                .map(|f| f.subject.as_str())
+                .collect()
+        };
+        let (fail, warn) = (list(Status::Fail), list(Status::Warn));
+        let mut s = format!(
+            "{} contacts use the rate-dependent law",
+            item.findings.len()
+        );
+        if !fail.is_empty() {
+            s += &format!("; {} fail: {}", fail.len(), fail.join("; "));
+        }
+        if !warn.is_empty() {
+            s += &format!("; {} warn: {}", warn.len(), warn.join("; "));
+        }
+        if fail.is_empty() && warn.is_empty() {
+            s += "; none fails";
+        }
+        s
     };
     item
 }

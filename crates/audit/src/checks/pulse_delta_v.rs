@@ -114,25 +114,25 @@ fn vehicle(ctx: &Ctx<'_>, i: usize, v: &Vehicle) -> Finding {
             ));
             ev.push(Evidence::num("table spacing", dt_ms, "ms", v.params.span));
             ev.push(Evidence::num(
-                "Δv by trapezoid rule",
+                "G·∫A dt by trapezoid rule (positive: deceleration)",
                 dv_trap,
                 &vel_unit,
                 span0,
             ));
             ev.push(Evidence::num(
-                "Δv by trapezoid rule",
-                dv_trap * to_mph,
+                "|Δv| by trapezoid rule",
+                dv_trap.abs() * to_mph,
                 "mph",
                 span0,
             ));
             ev.push(Evidence::num(
-                "Δv by trapezoid rule",
-                dv_trap * to_kmh,
+                "|Δv| by trapezoid rule",
+                dv_trap.abs() * to_kmh,
                 "km/h",
                 span0,
             ));
             ev.push(Evidence::num(
-                "Δv by ATB's Simpson rule",
+                "G·∫A dt by ATB's Simpson rule",
                 dv_simpson,
                 &vel_unit,
                 span0,
@@ -178,8 +178,9 @@ fn vehicle(ctx: &Ctx<'_>, i: usize, v: &Vehicle) -> Finding {
                 if diff <= tol {
                     status = Status::Pass;
                     notes.push(format!(
-                        "agrees with ATB's printed {} {vel_unit}",
-                        fmt_num(v1)
+                        "ATB's own rule (Simpson) gives {} {vel_unit}, matching the printed velocity change {} {vel_unit}",
+                        fmt_num(-dv_simpson),
+                        fmt_num(printed)
                     ));
                 } else {
                     status = Status::Fail;
@@ -192,13 +193,18 @@ fn vehicle(ctx: &Ctx<'_>, i: usize, v: &Vehicle) -> Finding {
                     ));
                 }
             }
+            let direction = if dv_trap > 0.0 {
+                "a deceleration along the vehicle x axis"
+            } else {
+                "an acceleration along the vehicle x axis (e.g. a rear impact)"
+            };
             notes.insert(
                 0,
                 format!(
-                    "Δv {} {vel_unit} = {} mph = {} km/h (trapezoid), peak {} G, duration {} ms",
-                    fmt_num(dv_trap),
-                    fmt_num(dv_trap * to_mph),
-                    fmt_num(dv_trap * to_kmh),
+                    "|Δv| {} {vel_unit} = {} mph = {} km/h (trapezoid), {direction}, peak {} G, duration {} ms",
+                    fmt_num(dv_trap.abs()),
+                    fmt_num(dv_trap.abs() * to_mph),
+                    fmt_num(dv_trap.abs() * to_kmh),
                     fmt_num(peak),
                     fmt_num(dur_ms)
                 ),
