@@ -1,0 +1,138 @@
+//! `atb-audit check`: exit codes, JSON schema, claimed Δv, config.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn corpus() -> Option<PathBuf> {
+    let dir = std::env::var_os("ATB_CORPUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo().join("../shared/atb/corpus"));
+    dir.is_dir().then_some(dir).or_else(|| {
+        eprintln!("NOTICE: ATB corpus not found; corpus CLI tests skipped");
+        None
+    })
+}
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_atb-audit"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+#[test]
+fn sled_fails_with_exit_1_and_json_schema() {
+    let Some(c) = corpus() else { return };
+    let sled = c.join("sled/sledout.aou");
+    let (code, out, err) = run(&[
+        "check",
+        sled.to_str().unwrap(),
+        "--format",
+        "json",
+        "--claimed-dv",
+        "8.5mph",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["file"].as_str().unwrap().ends_with("sledout.aou"));
+    assert!(v["thresholds"]["stiffness_fail_lb_in"].is_number());
+    let items = v["items"].as_array().unwrap();
+    let ids: Vec<&str> = items.iter().map(|i| i["id"].as_str().unwrap()).collect();
+    assert_eq!(
+        ids,
+        [
+            "subject.summary",
+            "pulse.delta_v",
+            "contact.stiffness",
+            "contact.combined_law",
+            "function.rate_factor_shape",
+            "function.example_fingerprint",
+            "function.title_value",
+            "integration.convergence",
+            "run.completed",
+            "geometry.planes",
+            "joint.lumbar_shear"
+        ]
+    );
+    for i in items {
+        for k in ["id", "title", "status", "summary", "evidence", "rationale"] {
+            assert!(i.get(k).is_some(), "{k}");
+        }
+        for e in i["evidence"].as_array().unwrap() {
+            for k in ["label", "value", "unit", "span"] {
+                assert!(e.get(k).is_some(), "evidence.{k}");
+            }
+            assert!(e["span"]["line"].as_u64().unwrap() > 0);
+        }
+    }
+    let dv = items.iter().find(|i| i["id"] == "pulse.delta_v").unwrap();
+    assert_eq!(dv["status"], "fail");
+}
+
+#[test]
+fn case_without_fail_exits_0_and_text_has_no_colour_when_piped() {
+    let Some(c) = corpus() else { return };
+    let (code, out, err) = run(&["check", c.join("2657/2657_4.aou").to_str().unwrap()]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(!out.contains('\x1b'));
+    assert!(out.contains("WARN  integration.convergence"), "{out}");
+}
+
+#[test]
+fn markdown_links_evidence_to_page_and_line() {
+    let demo = repo().join("fixtures/rear-impact-demo.aou");
+    let (code, out, _) = run(&["check", demo.to_str().unwrap(), "--format", "md"]);
+    assert_eq!(code, 1);
+    assert!(out.contains("| fail | `contact.combined_law` |"), "{out}");
+    assert!(out.contains("| page "), "{out}");
+}
+
+#[test]
+fn bad_claimed_dv_and_bad_config_exit_2() {
+    let demo = repo().join("fixtures/rear-impact-demo.aou");
+    let (code, _, err) = run(&[
+        "check",
+        demo.to_str().unwrap(),
+        "--claimed-dv",
+        "8.5 furlongs",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("unknown speed unit"), "{err}");
+    let dir = std::env::temp_dir().join(format!("atb-audit-check-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cfg = dir.join("audit.toml");
+    std::fs::write(&cfg, "stiffness_fail_lb_in = \"high\"\n").unwrap();
+    let (code, _, err) = run(&[
+        "check",
+        demo.to_str().unwrap(),
+        "--config",
+        cfg.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("audit.toml"), "{err}");
+    std::fs::write(
+        &cfg,
+        "stiffness_fail_lb_in = 10000.0\nstiffness_warn_lb_in = 5000.0\n",
+    )
+    .unwrap();
+    let (_, out, _) = run(&[
+        "check",
+        demo.to_str().unwrap(),
+        "--config",
+        cfg.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["thresholds"]["stiffness_fail_lb_in"], 10000.0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
