@@ -1,0 +1,209 @@
+//! A stiffness × Δv sweep of the rigid-rod model: the table of peak joint
+//! shear (the layout of the paper's Table 1), iso-shear contours by marching
+//! squares (the `contour` crate), and the amplification factor of a
+//! reference stiffness over each stiffness (the paper's Figure 18).
+
+use serde::Serialize;
+
+use crate::law::ContactLaw;
+use crate::model::RodModel;
+use crate::pulse::Pulse;
+
+/// How each grid point is driven.
+#[derive(Debug, Clone)]
+pub enum Drive {
+    /// The appendix's idealisation: springs met at closing speed Δv.
+    ClosingSpeed,
+    /// A synthetic half-sine pulse of Δv over `duration`.
+    HalfSine { duration: f64 },
+}
+
+#[derive(Debug, Clone)]
+pub struct SweepSpec {
+    /// Masses top to bottom (weight / G).
+    pub masses: Vec<f64>,
+    pub mu: f64,
+    pub g: f64,
+    /// Stiffnesses (force/length) and Δv values (length/time).
+    pub ks: Vec<f64>,
+    pub dvs: Vec<f64>,
+    pub drive: Drive,
+    /// Which joint's peak is the "shear" (1-based; default the lowest).
+    pub joint: usize,
+    pub levels: Vec<f64>,
+    pub reference_k: f64,
+    pub t_end: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepCell {
+    pub k: f64,
+    pub dv: f64,
+    pub peak_shear: f64,
+    pub peak_total_contact_force: f64,
+    pub c_max: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ContourLine {
+    pub level: f64,
+    /// Polylines of (dv, k) points.
+    pub lines: Vec<Vec<[f64; 2]>>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Amplification {
+    pub k: f64,
+    pub dv: f64,
+    /// peak shear at the reference stiffness / peak shear at k.
+    pub factor: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepResult {
+    pub table: Vec<SweepCell>,
+    pub contours: Vec<ContourLine>,
+    pub amplification: Vec<Amplification>,
+    pub reference_k: f64,
+}
+
+pub fn run_point(spec: &SweepSpec, k: f64, dv: f64) -> SweepCell {
+    let n = spec.masses.len();
+    let (pulse, closing) = match spec.drive {
+        Drive::ClosingSpeed => (Pulse::None, dv),
+        Drive::HalfSine { duration } => (Pulse::HalfSine { dv, duration }, 0.0),
+    };
+    let m = RodModel {
+        masses: spec.masses.clone(),
+        laws: vec![ContactLaw::linear(k); n],
+        mu: spec.mu,
+        g: spec.g,
+        pulse,
+        closing_speed: closing,
+        coupling: None,
+        t_end: spec.t_end,
+        step: None,
+    };
+    let r = m.run();
+    let j = spec.joint.clamp(1, n.saturating_sub(1).max(1));
+    let peak = r
+        .peak_joint_forces
+        .get(j - 1)
+        .map(|p| p.value.abs())
+        .unwrap_or(0.0);
+    SweepCell {
+        k,
+        dv,
+        peak_shear: peak,
+        peak_total_contact_force: r.peak_total_contact_force,
+        c_max: r.c_max,
+    }
+}
+
+pub fn sweep(spec: &SweepSpec) -> SweepResult {
+    let mut table = Vec::new();
+    for &k in &spec.ks {
+        for &dv in &spec.dvs {
+            table.push(run_point(spec, k, dv));
+        }
+    }
+    let at = |k: f64, dv: f64| {
+        table
+            .iter()
+            .find(|c| c.k == k && c.dv == dv)
+            .map(|c| c.peak_shear)
+    };
+    let reference: Vec<SweepCell> = if spec.ks.contains(&spec.reference_k) {
+        Vec::new()
+    } else {
+        spec.dvs
+            .iter()
+            .map(|dv| run_point(spec, spec.reference_k, *dv))
+            .collect()
+    };
+    let ref_at = |dv: f64| {
+        at(spec.reference_k, dv)
+            .or_else(|| reference.iter().find(|c| c.dv == dv).map(|c| c.peak_shear))
+    };
+    let mut amplification = Vec::new();
+    for &k in &spec.ks {
+        for &dv in &spec.dvs {
+            if let (Some(r), Some(s)) = (ref_at(dv), at(k, dv)) {
+                amplification.push(Amplification {
+                    k,
+                    dv,
+                    factor: if s > 0.0 { r / s } else { f64::NAN },
+                });
+            }
+        }
+    }
+    let contours = contours(&spec.dvs, &spec.ks, &table, &spec.levels);
+    SweepResult {
+        table,
+        contours,
+        amplification,
+        reference_k: spec.reference_k,
+    }
+}
+
+/// Iso-lines of peak shear over the (Δv, k) grid. Marching squares runs in
+/// index space (the grid need not be uniform); points map back to (Δv, k) by
+/// linear interpolation along each axis.
+pub fn contours(dvs: &[f64], ks: &[f64], table: &[SweepCell], levels: &[f64]) -> Vec<ContourLine> {
+    let (nx, ny) = (dvs.len(), ks.len());
+    if nx < 2 || ny < 2 {
+        return levels
+            .iter()
+            .map(|l| ContourLine {
+                level: *l,
+                lines: vec![],
+            })
+            .collect();
+    }
+    let mut values = Vec::with_capacity(nx * ny);
+    for k in ks {
+        for dv in dvs {
+            values.push(
+                table
+                    .iter()
+                    .find(|c| c.k == *k && c.dv == *dv)
+                    .map(|c| c.peak_shear)
+                    .unwrap_or(0.0),
+            );
+        }
+    }
+    let axis = |a: &[f64], x: f64| -> f64 {
+        // contour's cell coordinates: grid point i sits at i (+0.5 offsets
+        // are avoided by x_origin 0, step 1). Interpolate between points.
+        let x = x.clamp(0.0, (a.len() - 1) as f64);
+        let i = (x.floor() as usize).min(a.len() - 2);
+        let f = x - i as f64;
+        let (p, q) = (
+            a.get(i).copied().unwrap_or(0.0),
+            a.get(i + 1).copied().unwrap_or(0.0),
+        );
+        p + (q - p) * f
+    };
+    let builder = contour::ContourBuilder::new(nx, ny, false);
+    let lines = builder.lines(&values, levels).unwrap_or_default();
+    lines
+        .into_iter()
+        .map(|l| {
+            let level = l.threshold();
+            let polylines = l
+                .geometry()
+                .0
+                .iter()
+                .map(|ls| {
+                    ls.0.iter()
+                        .map(|c| [axis(dvs, c.x), axis(ks, c.y)])
+                        .collect()
+                })
+                .collect();
+            ContourLine {
+                level,
+                lines: polylines,
+            }
+        })
+        .collect()
+}
