@@ -16,6 +16,7 @@
 //! # Ok::<(), atb_aou::ReadError>(())
 //! ```
 
+pub mod case_model;
 pub mod checklist;
 pub mod checks;
 pub mod fingerprint;

@@ -216,7 +216,7 @@ fn every_evidence_has_a_span() {
     }
     for p in paths {
         let list = run(&p, Some("8.5mph"));
-        assert_eq!(list.items.len(), 11);
+        assert_eq!(list.items.len(), 12);
         for item in &list.items {
             for e in &item.evidence {
                 assert!(

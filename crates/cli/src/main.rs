@@ -10,6 +10,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 mod check;
 mod dump;
+mod dynamics;
 mod series;
 
 #[derive(Parser)]
@@ -48,6 +49,60 @@ enum Command {
         config: Option<std::path::PathBuf>,
         #[arg(long, value_enum, default_value = "text")]
         format: check::CheckFormat,
+    },
+    /// Run the rigid-rod model of the paper's appendix once.
+    Rod {
+        /// Backrest stiffness per mass: 100lb/in, 17.5N/mm.
+        #[arg(long)]
+        k: String,
+        /// Δv: 8mph, 12kph, 3.6m/s, 140in/s.
+        #[arg(long)]
+        dv: String,
+        /// Weights top to bottom: 67lb,6lb,79lb (default: the demo occupant's split).
+        #[arg(long)]
+        masses: Option<String>,
+        /// Seat friction coefficient on the lowest mass.
+        #[arg(long, default_value_t = 0.0)]
+        mu: f64,
+        /// A synthetic pulse, half-sine:100ms or triangle:100ms (default: the appendix's closing speed).
+        #[arg(long, conflicts_with = "closing_speed")]
+        pulse: Option<String>,
+        /// The appendix's idealisation: the springs are met at closing speed Δv (the default).
+        #[arg(long)]
+        closing_speed: bool,
+        /// Spring-coupled joints instead of a rigid rod: STIFFNESS,DAMPING (e.g. 5000lb/in,2).
+        #[arg(long)]
+        coupled: Option<String>,
+        #[arg(long, value_enum, default_value = "text")]
+        format: dynamics::OutFormat,
+    },
+    /// Peak lumbar shear over a stiffness × Δv grid; with FILE, the case's masses and backrest.
+    Sweep {
+        file: Option<std::path::PathBuf>,
+        /// Stiffnesses: 50,100,200lb/in (default 50..1000).
+        #[arg(long)]
+        k: Option<String>,
+        /// Δv values: 2mph,4mph (default 2..10 mph).
+        #[arg(long)]
+        dv: Option<String>,
+        #[arg(long, default_value_t = 0.0)]
+        mu: f64,
+        #[arg(long)]
+        pulse: Option<String>,
+        /// The stiffness the engineer measured (default: F1's measured range).
+        #[arg(long)]
+        measured_k: Option<String>,
+        #[arg(long, value_enum, default_value = "text")]
+        format: dynamics::OutFormat,
+    },
+    /// Recompute printed contact forces from the printed deflections and the case's functions.
+    Reconstruct {
+        file: std::path::PathBuf,
+        /// Only this contact: PLANE:SEGMENT.
+        #[arg(long)]
+        contact: Option<String>,
+        #[arg(long, value_enum, default_value = "text")]
+        format: dynamics::OutFormat,
     },
     /// Print time-history series: a list, or one unit as CSV (one header row naming units).
     Series {
@@ -89,6 +144,48 @@ fn main() -> ExitCode {
             format,
             &mut out,
         ),
+        Command::Rod {
+            k,
+            dv,
+            masses,
+            mu,
+            pulse,
+            closing_speed: _,
+            coupled,
+            format,
+        } => dynamics::rod(
+            &k,
+            &dv,
+            masses.as_deref(),
+            mu,
+            pulse.as_deref(),
+            coupled.as_deref(),
+            format,
+            &mut out,
+        ),
+        Command::Sweep {
+            file,
+            k,
+            dv,
+            mu,
+            pulse,
+            measured_k,
+            format,
+        } => dynamics::sweep_cmd(
+            file.as_deref(),
+            k.as_deref(),
+            dv.as_deref(),
+            mu,
+            pulse.as_deref(),
+            measured_k.as_deref(),
+            format,
+            &mut out,
+        ),
+        Command::Reconstruct {
+            file,
+            contact,
+            format,
+        } => dynamics::reconstruct_cmd(&file, contact.as_deref(), format, &mut out),
         Command::Series { file, unit, csv } => series::run(&file, unit, csv, &mut out),
     };
     let _ = out.flush();

@@ -60,7 +60,8 @@ fn sled_fails_with_exit_1_and_json_schema() {
             "integration.convergence",
             "run.completed",
             "geometry.planes",
-            "joint.lumbar_shear"
+            "joint.lumbar_shear",
+            "reconstruct.contact_force"
         ]
     );
     for i in items {

@@ -149,8 +149,10 @@ impl AtbLaw {
         if !has_hyst {
             return;
         }
-        if c > h.dcubic {
+        if c > h.dref {
             // Loading past DREF: a new unloading quadratic from this maximum.
+            // (Between DCUBIC and DREF the contact reloads on the cubic and
+            // nothing changes.)
             let r = self.r.as_ref().map(|f| f.value(c)).unwrap_or(1.0);
             let g = self.g.as_ref().map(|f| f.value(c)).unwrap_or(0.0);
             if (r - 1.0).abs() < 1e-12 {

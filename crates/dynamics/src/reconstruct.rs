@@ -40,8 +40,23 @@ pub struct Reconstruction {
     pub rms_fraction_beyond_rounding: f64,
     /// Largest error on the loading branch.
     pub max_error_loading: f64,
+    /// A second estimate that lets the deflection peak between printed
+    /// samples where the printed force requires it (unprinted sub-steps):
+    /// its force, RMS error (fraction of peak) and how many peaks it inferred.
+    pub with_inferred_peaks: Vec<f64>,
+    pub rms_fraction_inferred_peaks: f64,
+    pub inferred_peaks: usize,
     pub samples_compared: usize,
     pub rating: Rating,
+}
+
+/// Inputs the history needs to infer unprinted peaks: the printed force and
+/// the tolerance beyond which a sample calls for one.
+struct Infer<'a> {
+    printed: &'a [f64],
+    tolerance: f64,
+    step: f64,
+    count: usize,
 }
 
 fn history(
@@ -49,6 +64,7 @@ fn history(
     time: &[f64],
     defl: &[f64],
     shift: f64,
+    mut infer: Option<&mut Infer<'_>>,
 ) -> (Vec<f64>, Vec<f64>, Vec<bool>, Vec<Hysteresis>) {
     let mut h = Hysteresis::default();
     let mut out = Vec::with_capacity(defl.len());
@@ -63,9 +79,38 @@ fn history(
             Some(pt) if t > pt && k > 0 => (c.max(0.0) - prev_c) / (t - pt),
             _ => 0.0,
         };
-        let was_loading = c > h.dcubic;
+        let was_loading = c > h.dref;
         if c > 0.0 {
             law.update(&mut h, c);
+        }
+        if let (Some(inf), true) = (infer.as_deref_mut(), c > 0.0) {
+            // The deflection can peak between two printed samples (the
+            // integrator takes several sub-steps per print); a printed force
+            // below what the state gives asks for such a peak. Try peaks above
+            // the printed deflection and keep the one that explains the print.
+            let p = inf.printed.get(k).copied().unwrap_or(0.0);
+            let strict = law.force(&h, c, rate);
+            if (strict - p).abs() > inf.tolerance && p < strict {
+                let mut best = (strict - p).abs();
+                let mut best_h = None;
+                for j in 1..=80 {
+                    let peak = c.max(h.dref) + j as f64 * inf.step;
+                    let mut trial = h.clone();
+                    law.update(&mut trial, peak);
+                    law.update(&mut trial, c);
+                    let e = (law.force(&trial, c, rate) - p).abs();
+                    if e < best {
+                        best = e;
+                        best_h = Some(trial);
+                    }
+                }
+                if let Some(bh) = best_h {
+                    if best < (strict - p).abs() / 2.0 {
+                        h = bh;
+                        inf.count += 1;
+                    }
+                }
+            }
         }
         out.push(law.force(&h, c, rate));
         rates.push(rate);
@@ -94,9 +139,16 @@ pub fn reconstruct(
         printed.get(..n).unwrap_or(&[]),
     );
     let half = resolution / 2.0;
-    let (mid, rate, loading, states) = history(law, time, deflection, 0.0);
-    let (lo_h, _, _, lo_states) = history(law, time, deflection, -half);
-    let (hi_h, _, _, hi_states) = history(law, time, deflection, half);
+    let (mid, rate, loading, states) = history(law, time, deflection, 0.0, None);
+    let (lo_h, _, _, lo_states) = history(law, time, deflection, -half, None);
+    let (hi_h, _, _, hi_states) = history(law, time, deflection, half, None);
+    let mut inf = Infer {
+        printed,
+        tolerance: 1.0,
+        step: half,
+        count: 0,
+    };
+    let (inferred, _, _, _) = history(law, time, deflection, 0.0, Some(&mut inf));
     let mut lower = Vec::with_capacity(n);
     let mut upper = Vec::with_capacity(n);
     for k in 0..n {
@@ -157,6 +209,20 @@ pub fn reconstruct(
             ml = ml.max(e);
         }
     }
+    let mut si = 0.0;
+    let mut ci = 0usize;
+    for k in 0..n {
+        let (p, r) = (
+            printed.get(k).copied().unwrap_or(0.0),
+            inferred.get(k).copied().unwrap_or(0.0),
+        );
+        if p == 0.0 && r == 0.0 && mid.get(k).copied().unwrap_or(0.0) == 0.0 {
+            continue;
+        }
+        ci += 1;
+        si += (r - p) * (r - p);
+    }
+    let rmsi = if ci > 0 { (si / ci as f64).sqrt() } else { 0.0 };
     let rms = if count > 0 {
         (se / count as f64).sqrt()
     } else {
@@ -189,6 +255,9 @@ pub fn reconstruct(
         max_error_beyond_rounding: mb,
         rms_fraction_beyond_rounding: frac(rmsb),
         max_error_loading: ml,
+        with_inferred_peaks: inferred,
+        rms_fraction_inferred_peaks: frac(rmsi),
+        inferred_peaks: inf.count,
         samples_compared: count,
     }
 }

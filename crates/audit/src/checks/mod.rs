@@ -14,12 +14,13 @@ pub mod geometry_planes;
 pub mod integration_convergence;
 pub mod joint_lumbar_shear;
 pub mod pulse_delta_v;
+pub mod reconstruct_contact_force;
 pub mod run_completed;
 pub mod subject_summary;
 
 pub type Check = fn(&Ctx<'_>) -> Item;
 
-pub const ALL: [Check; 11] = [
+pub const ALL: [Check; 12] = [
     subject_summary::check,
     pulse_delta_v::check,
     contact_stiffness::check,
@@ -31,6 +32,7 @@ pub const ALL: [Check; 11] = [
     run_completed::check,
     geometry_planes::check,
     joint_lumbar_shear::check,
+    reconstruct_contact_force::check,
 ];
 
 /// A plane or segment contact, seen the same way by every contact check.

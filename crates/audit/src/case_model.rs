@@ -1,0 +1,108 @@
+//! The adapter from a parsed case to the dynamics crate's plain inputs:
+//! ATB functions as curves, a contact's slots as a contact law, the body's
+//! segments as the rod model's three masses, the seat-back contacts.
+
+use std::sync::Arc;
+
+use atb_aou::{AouFile, ForceFunction};
+use atb_dynamics::law::{AtbLaw, ContactLaw, Curve, CurveRef};
+
+/// An E-card function as the dynamics crate sees it (EVALFD rules).
+pub struct FnCurve(pub ForceFunction);
+
+impl Curve for FnCurve {
+    fn value(&self, x: f64) -> f64 {
+        self.0.eval(x)
+    }
+    fn slope(&self, x: f64) -> f64 {
+        self.0.slope(x)
+    }
+    fn integral(&self, x: f64) -> f64 {
+        self.0.integral(x)
+    }
+    fn range_end(&self) -> f64 {
+        self.0.range_end()
+    }
+    fn d0(&self) -> f64 {
+        self.0.d0()
+    }
+}
+
+fn curve(file: &AouFile, n: i64) -> Option<CurveRef> {
+    file.function(n.abs())
+        .map(|f| Arc::new(FnCurve(f.clone())) as CurveRef)
+}
+
+/// ATB's law for a contact's five function numbers (slot 5, friction, is not
+/// part of the normal force).
+pub fn contact_law(file: &AouFile, functions: &[i64; 5]) -> Option<ContactLaw> {
+    let [n1, n2, n3, n4, _] = *functions;
+    if n1 <= 0 {
+        return None;
+    }
+    let pick = |n: i64, positive: bool| {
+        if (n > 0) == positive && n != 0 {
+            curve(file, n)
+        } else {
+            None
+        }
+    };
+    Some(ContactLaw::Atb(AtbLaw {
+        f1: curve(file, n1)?,
+        spike: pick(n2, true),
+        r: pick(n3, true),
+        g: pick(n4, true),
+        f2: pick(n2, false),
+        f3: pick(n3, false),
+        f4: pick(n4, false),
+    }))
+}
+
+/// Which of the three rod masses a segment symbol belongs to: 0 upper torso,
+/// neck, head and arms; 1 centre torso; 2 lower torso and legs.
+pub fn rod_mass_of(symbol: &str) -> Option<usize> {
+    match symbol {
+        "UT" | "N" | "H" | "RUA" | "RLA" | "LUA" | "LLA" | "RHD" | "LHD" => Some(0),
+        "CT" => Some(1),
+        "LT" | "RUL" | "RLL" | "RF" | "LUL" | "LLL" | "LF" | "P" => Some(2),
+        _ => None,
+    }
+}
+
+/// The three rod weights (force units) of the first occupant: each symbol's
+/// first segment only, so a second occupant or a bag is not counted.
+pub fn mass_split(file: &AouFile) -> ([f64; 3], Vec<(i64, String, usize)>) {
+    let mut w = [0.0; 3];
+    let mut seen: Vec<&str> = Vec::new();
+    let mut used = Vec::new();
+    for s in &file.segments {
+        if seen.contains(&s.symbol.as_str()) {
+            continue;
+        }
+        if let Some(k) = rod_mass_of(&s.symbol) {
+            seen.push(&s.symbol);
+            if let Some(slot) = w.get_mut(k) {
+                *slot += s.weight;
+            }
+            used.push((s.index, s.symbol.clone(), k));
+        }
+    }
+    (w, used)
+}
+
+/// Seat-back plane contacts with their rod mass (by the contacting segment).
+pub fn backrest_contacts(file: &AouFile, t: &crate::Thresholds) -> Vec<(usize, usize)> {
+    file.plane_contacts
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| {
+            file.plane(c.plane)
+                .is_some_and(|p| crate::surface::kind_of(&p.name, t) == "seat_back")
+        })
+        .filter_map(|(k, c)| {
+            file.segment(c.contact_segment)
+                .and_then(|s| rod_mass_of(&s.symbol))
+                .map(|m| (k, m))
+        })
+        .collect()
+}
