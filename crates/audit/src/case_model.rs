@@ -106,3 +106,38 @@ pub fn backrest_contacts(file: &AouFile, t: &crate::Thresholds) -> Vec<(usize, u
         })
         .collect()
 }
+
+/// The backrest stiffness the case models and the one it measured, in the
+/// file's force/length units: the largest effective secant stiffness of a
+/// seat-back contact's combined law (peak over the configured rates, within
+/// the first `stiffness_default_range_in`), and the secant stiffness of F1's
+/// measured range (up to the table's first slope or spacing break).
+pub fn backrest_stiffness(file: &AouFile, t: &crate::Thresholds) -> (Option<f64>, Option<f64>) {
+    let mut modeled: Option<f64> = None;
+    let mut measured: Option<f64> = None;
+    for (k, _) in backrest_contacts(file, t) {
+        let Some(c) = file.plane_contacts.get(k) else {
+            continue;
+        };
+        let Some(f1) = file.function(c.functions[0]) else {
+            continue;
+        };
+        if let Some((_, km)) =
+            crate::checks::contact_stiffness::measured_secant(f1, t.slope_jump_factor)
+        {
+            measured = Some(measured.map_or(km, |m: f64| m.min(km)));
+        }
+        let law = crate::checks::contact_combined_law::law(file, &c.functions);
+        let range = t.stiffness_default_range_in;
+        let k_eff = (1..=40)
+            .map(|i| range * i as f64 / 40.0)
+            .flat_map(|cc| t.rates_in_s.iter().map(move |r| (cc, *r)))
+            .map(|(cc, r)| match &law {
+                Some(l) => l.force(cc, r) / cc,
+                None => f1.eval(cc.min(f1.range_end())) / cc,
+            })
+            .fold(0.0, f64::max);
+        modeled = Some(modeled.map_or(k_eff, |m: f64| m.max(k_eff)));
+    }
+    (modeled, measured)
+}

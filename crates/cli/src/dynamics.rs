@@ -311,36 +311,7 @@ pub fn sweep_cmd(
         }
         let t = atb_checks::Thresholds::default();
         let contacts = backrest_contacts(&f, &t);
-        let list = atb_checks::audit(&f, &atb_checks::Options::default());
-        // The modeled stiffness: the largest effective secant stiffness the
-        // combined-law check found on a seat back (F1 alone when no rate terms).
-        let mut modeled: Option<f64> = None;
-        let mut measured: Option<f64> = None;
-        for (k, _) in &contacts {
-            let Some(c) = f.plane_contacts.get(*k) else {
-                continue;
-            };
-            let Some(f1) = f.function(c.functions[0]) else {
-                continue;
-            };
-            if let Some((_, kmeas)) =
-                atb_checks::checks::contact_stiffness::measured_secant(f1, t.slope_jump_factor)
-            {
-                measured = Some(measured.map_or(kmeas, |m: f64| m.min(kmeas)));
-            }
-            let range = t.stiffness_default_range_in;
-            let law = atb_checks::checks::contact_combined_law::law(&f, &c.functions);
-            let k_eff = (1..=40)
-                .map(|i| range * i as f64 / 40.0)
-                .flat_map(|cc| t.rates_in_s.iter().map(move |r| (cc, *r)))
-                .map(|(cc, r)| match &law {
-                    Some(l) => l.force(cc, r) / cc,
-                    None => f1.eval(cc.min(f1.range_end())) / cc,
-                })
-                .fold(0.0, f64::max);
-            modeled = Some(modeled.map_or(k_eff, |m: f64| m.max(k_eff)));
-        }
-        let _ = list;
+        let (modeled, mut measured) = atb_checks::case_model::backrest_stiffness(&f, &t);
         if let Some(mk) = measured_k {
             measured = Some(parse_stiffness(mk)?);
         }

@@ -11,6 +11,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 mod check;
 mod dump;
 mod dynamics;
+mod report;
 mod series;
 
 #[derive(Parser)]
@@ -49,6 +50,25 @@ enum Command {
         config: Option<std::path::PathBuf>,
         #[arg(long, value_enum, default_value = "text")]
         format: check::CheckFormat,
+    },
+    /// Write the audit report: index.html, report.md, checklist.json/.md, figures/, data/.
+    Report {
+        /// A .aou file, or several files / directories for a batch with a summary page.
+        #[arg(required = true)]
+        inputs: Vec<std::path::PathBuf>,
+        /// Output directory (default CASE-audit/, or audit-reports/ for a batch).
+        #[arg(short, long)]
+        output: Option<std::path::PathBuf>,
+        #[arg(long)]
+        claimed_dv: Option<String>,
+        #[arg(long)]
+        config: Option<std::path::PathBuf>,
+        /// Open index.html when done.
+        #[arg(long)]
+        open: bool,
+        /// Replace an existing output directory.
+        #[arg(long)]
+        force: bool,
     },
     /// Run the rigid-rod model of the paper's appendix once.
     Rod {
@@ -142,6 +162,24 @@ fn main() -> ExitCode {
             claimed_dv.as_deref(),
             config.as_deref(),
             format,
+            &mut out,
+        ),
+        Command::Report {
+            inputs,
+            output,
+            claimed_dv,
+            config,
+            open,
+            force,
+        } => report::run(
+            report::Args {
+                inputs: &inputs,
+                output: output.as_deref(),
+                claimed_dv: claimed_dv.as_deref(),
+                config: config.as_deref(),
+                open,
+                force,
+            },
             &mut out,
         ),
         Command::Rod {

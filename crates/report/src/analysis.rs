@@ -1,0 +1,163 @@
+//! Everything a report shows, computed once: the checklist, the rod-model
+//! sweep for the case's masses and backrest, and the reconstruction of every
+//! printed contact force.
+
+use atb_aou::{AouFile, SeriesItem, SeriesKind};
+use atb_checks::case_model::{contact_law, mass_split};
+use atb_checks::{Checklist, Options};
+use atb_dynamics::reconstruct::{reconstruct, Reconstruction};
+use atb_dynamics::sweep::{run_point, sweep, Drive, SweepResult, SweepSpec};
+
+/// A printed contact force and its reconstruction.
+pub struct ContactRecon {
+    pub label: String,
+    pub unit: u32,
+    pub item: usize,
+    pub time_ms: Vec<f64>,
+    pub deflection: Vec<f64>,
+    pub printed: Vec<f64>,
+    pub result: Reconstruction,
+}
+
+/// The rod-model view of the case.
+pub struct CaseSweep {
+    pub weights: [f64; 3],
+    pub sweep: SweepResult,
+    pub modeled_k: Option<f64>,
+    pub measured_k: Option<f64>,
+    /// (Δv, amplification modeled/measured) over the sweep's Δv values.
+    pub predicted: Vec<(f64, f64)>,
+}
+
+pub struct Analysis {
+    /// File name as given (for titles).
+    pub name: String,
+    /// The file's lines as printed (for the cited-lines appendix).
+    pub source_lines: Vec<String>,
+    pub file: AouFile,
+    pub checklist: Checklist,
+    pub sweep: Option<CaseSweep>,
+    pub reconstructions: Vec<ContactRecon>,
+}
+
+/// Inches, pounds, seconds: the rod model works in the corpus units; a case
+/// in other units gets no sweep (said in the report).
+fn is_in_lb_s(f: &AouFile) -> bool {
+    let u = &f.header.units;
+    u.length.starts_with("IN") && u.mass.starts_with("LB") && u.time.starts_with("SEC")
+}
+
+pub fn analyse(file: AouFile, source: &[u8], name: &str, opts: &Options) -> Analysis {
+    let source_lines = atb_aou::text::split_lines(source)
+        .iter()
+        .map(|l| l.to_text())
+        .collect();
+    let checklist = atb_checks::audit(&file, opts);
+    let reconstructions = reconstructions(&file);
+    let sweep = if is_in_lb_s(&file) {
+        case_sweep(&file, opts)
+    } else {
+        None
+    };
+    Analysis {
+        name: name.to_string(),
+        source_lines,
+        file,
+        checklist,
+        sweep,
+        reconstructions,
+    }
+}
+
+fn reconstructions(f: &AouFile) -> Vec<ContactRecon> {
+    let ts = atb_checks::units::time_s(&f.header.units.time).unwrap_or(1.0);
+    let mut out = Vec::new();
+    for s in f
+        .time_histories
+        .iter()
+        .filter(|s| s.kind == SeriesKind::PlaneContact)
+    {
+        for (i, it) in s.items.iter().enumerate() {
+            let SeriesItem::PlaneContact {
+                panel,
+                panel_name,
+                segment_name,
+                contact: Some(k),
+                ..
+            } = it
+            else {
+                continue;
+            };
+            let Some(c) = f.plane_contacts.get(*k) else {
+                continue;
+            };
+            let Some(law) = contact_law(f, &c.functions) else {
+                continue;
+            };
+            let (Some(d), Some(p)) = (s.series(i, "Deflection"), s.series(i, "Normal Force"))
+            else {
+                continue;
+            };
+            let time: Vec<f64> = s.time_ms.iter().map(|t| t / 1000.0 / ts).collect();
+            let result = reconstruct(&law, &time, d, p, 0.001);
+            out.push(ContactRecon {
+                label: format!("panel {panel} {panel_name} vs {segment_name}"),
+                unit: s.unit,
+                item: i,
+                time_ms: s.time_ms.clone(),
+                deflection: d.to_vec(),
+                printed: p.to_vec(),
+                result,
+            });
+        }
+    }
+    out
+}
+
+const G: f64 = 386.088;
+
+fn case_sweep(f: &AouFile, opts: &Options) -> Option<CaseSweep> {
+    let (w, _) = mass_split(f);
+    let weights = if w.iter().all(|x| *x > 0.0) {
+        w
+    } else {
+        [67.3, 6.2, 78.7]
+    };
+    let t = &opts.thresholds;
+    let spec = SweepSpec {
+        masses: weights.iter().map(|x| x / G).collect(),
+        mu: 0.0,
+        g: G,
+        ks: vec![50.0, 75.0, 100.0, 150.0, 200.0, 250.0, 500.0, 1000.0],
+        dvs: [2.0, 4.0, 6.0, 8.0, 10.0]
+            .iter()
+            .map(|m| m * 17.6)
+            .collect(),
+        drive: Drive::ClosingSpeed,
+        joint: 2,
+        levels: vec![50.0, 100.0, 200.0, 300.0],
+        reference_k: 1000.0,
+        t_end: 0.3,
+    };
+    let result = sweep(&spec);
+    let (modeled, measured) = atb_checks::case_model::backrest_stiffness(f, t);
+    let predicted = match (modeled, measured) {
+        (Some(a), Some(b)) if b > 0.0 => spec
+            .dvs
+            .iter()
+            .map(|dv| {
+                let sa = run_point(&spec, a, *dv).peak_shear;
+                let sb = run_point(&spec, b, *dv).peak_shear;
+                (*dv, if sb > 0.0 { sa / sb } else { f64::NAN })
+            })
+            .collect(),
+        _ => Vec::new(),
+    };
+    Some(CaseSweep {
+        weights,
+        sweep: result,
+        modeled_k: modeled,
+        measured_k: measured,
+        predicted,
+    })
+}
