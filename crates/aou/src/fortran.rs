@@ -46,22 +46,23 @@ fn mantissa(i: &[u8]) -> IResult<&[u8], &[u8]> {
 }
 
 /// Exponent digits: two, or a third one unless it starts the next number
-/// (`E+020.000` is `E+02` followed by `0.000`).
+/// (`E+020.000` is `E+02` followed by `0.000`). The output is always a
+/// prefix of the input and the rest its suffix, as nom's `recognize` needs.
 fn exponent_digits(i: &[u8]) -> IResult<&[u8], &[u8]> {
-    let (rest, two) = take_while_m_n(1, 2, |c: u8| c.is_ascii_digit()).parse(i)?;
-    if two.len() == 2 {
-        if let [d, next, ..] = rest {
-            if d.is_ascii_digit() && *next != b'.' {
-                let len = 3;
-                return Ok((rest.get(1..).unwrap_or(&[]), i.get(..len).unwrap_or(i)));
-            }
-        } else if let [d] = rest {
-            if d.is_ascii_digit() {
-                return Ok((&[], i.get(..3).unwrap_or(i)));
-            }
-        }
+    let n = i.iter().take(3).take_while(|c| c.is_ascii_digit()).count();
+    if n == 0 {
+        return Err(nom::Err::Error(nom::error::Error::new(
+            i,
+            nom::error::ErrorKind::Digit,
+        )));
     }
-    Ok((rest, two))
+    let take = if n == 3 && i.get(3) == Some(&b'.') {
+        2
+    } else {
+        n
+    };
+    let (out, rest) = i.split_at(take.min(i.len()));
+    Ok((rest, out))
 }
 
 fn exponent(i: &[u8]) -> IResult<&[u8], &[u8]> {
@@ -277,6 +278,18 @@ mod tests {
         assert_eq!(v, vec![0.0, 10.2, -0.498e-6, -0.389e-5]);
         assert_eq!(numbers(b"1.5-2.5 3").unwrap(), vec![1.5, -2.5, 3.0]);
         assert!(numbers(b"1.0 abc").is_err());
+    }
+
+    /// Regression (found by the mutation suite): a three-digit exponent at
+    /// the very end of the input made the recogniser return a slice that was
+    /// not a suffix of its input, and nom's offset arithmetic overflowed.
+    #[test]
+    fn three_digit_exponent_at_end_of_input() {
+        assert_eq!(field_real(b"1.0E+123"), Ok(1.0e123));
+        assert_eq!(numbers(b"0.5E-100").unwrap(), vec![0.5e-100]);
+        assert_eq!(numbers(b"0.5E-10").unwrap(), vec![0.5e-10]);
+        assert_eq!(numbers(b"0.5E-1").unwrap(), vec![0.05]);
+        assert_eq!(numbers(b"0.5E+").ok(), None);
     }
 
     #[test]

@@ -41,7 +41,9 @@ enum Command {
     },
     /// Audit a .aou file: a checklist of findings with evidence. Exit 1 when a check fails.
     Check {
-        file: std::path::PathBuf,
+        /// One or more .aou files (each gets its own checklist).
+        #[arg(required = true)]
+        files: Vec<std::path::PathBuf>,
         /// The Δv the case claims, with its unit: 8.5mph, 12kph, 3.8m/s, 150in/s.
         #[arg(long)]
         claimed_dv: Option<String>,
@@ -153,17 +155,30 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Dump { file, format } => dump::run(&file, format, &mut out),
         Command::Check {
-            file,
+            files,
             claimed_dv,
             config,
             format,
-        } => check::run(
-            &file,
-            claimed_dv.as_deref(),
-            config.as_deref(),
-            format,
-            &mut out,
-        ),
+        } => {
+            // Every file in turn; the exit code is the worst (1 if any fails).
+            let mut worst = Ok(0);
+            for file in &files {
+                match check::run(
+                    file,
+                    claimed_dv.as_deref(),
+                    config.as_deref(),
+                    format,
+                    &mut out,
+                ) {
+                    Ok(c) => worst = worst.map(|w: u8| w.max(c)),
+                    Err(e) => {
+                        worst = Err(e);
+                        break;
+                    }
+                }
+            }
+            worst
+        }
         Command::Report {
             inputs,
             output,

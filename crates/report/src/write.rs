@@ -37,8 +37,20 @@ pub fn write_atomic(dir: &Path, files: &Files, force: bool) -> Result<(), WriteE
     let _ = std::fs::remove_dir_all(&tmp);
     let result = (|| {
         std::fs::create_dir_all(&tmp).map_err(|e| io(&tmp, e))?;
-        for (rel, bytes) in &files.0 {
+        // Test hook: `ATB_AUDIT_FAIL_WRITE_AFTER=N` makes the (N+1)-th file
+        // write fail as a full disk would, so the tests can prove that a
+        // failed write leaves no partial report.
+        let fail_after: Option<usize> = std::env::var("ATB_AUDIT_FAIL_WRITE_AFTER")
+            .ok()
+            .and_then(|v| v.parse().ok());
+        for (k, (rel, bytes)) in files.0.iter().enumerate() {
             let p = tmp.join(rel);
+            if fail_after.is_some_and(|n| k >= n) {
+                return Err(WriteError::Io(
+                    p.display().to_string(),
+                    "No space left on device (os error 28, injected)".into(),
+                ));
+            }
             if let Some(d) = p.parent() {
                 std::fs::create_dir_all(d).map_err(|e| io(d, e))?;
             }

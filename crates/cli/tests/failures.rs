@@ -1,0 +1,144 @@
+//! CLI behaviour under failure (issue 7): each a one-line message, exit
+//! code 2, and never a partial report.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn run(args: &[&str], env: &[(&str, &str)]) -> (i32, String, String) {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_atb-audit"));
+    c.args(args);
+    for (k, v) in env {
+        c.env(k, v);
+    }
+    let out = c.output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+fn one_line_exit_2(args: &[&str], env: &[(&str, &str)], want: &str) {
+    let (code, _, err) = run(args, env);
+    assert_eq!(code, 2, "{args:?}: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    assert!(err.contains(want), "{args:?}: {err}");
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("atb-fail-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn unreadable_inputs() {
+    let d = tmp("inputs");
+    let missing = d.join("missing.aou");
+    for cmd in ["dump", "check", "report", "series", "reconstruct"] {
+        one_line_exit_2(&[cmd, missing.to_str().unwrap()], &[], "No such file");
+        one_line_exit_2(&[cmd, d.to_str().unwrap()], &[], "");
+    }
+    // A file that exists but cannot be read (the kernel refuses reads at offset 0).
+    if std::path::Path::new("/proc/self/mem").exists() {
+        one_line_exit_2(&["dump", "/proc/self/mem"], &[], "/proc/self/mem");
+        one_line_exit_2(&["check", "/proc/self/mem"], &[], "/proc/self/mem");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn output_directory_not_writable() {
+    let d = tmp("outdir");
+    let file = d.join("plain-file");
+    std::fs::write(&file, b"x").unwrap();
+    let demo = repo().join("fixtures/minimal.aou");
+    // Under a regular file: no directory can be made there, not even by root.
+    let target = file.join("report");
+    one_line_exit_2(
+        &[
+            "report",
+            demo.to_str().unwrap(),
+            "-o",
+            target.to_str().unwrap(),
+        ],
+        &[],
+        "plain-file",
+    );
+    assert!(!target.exists());
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn disk_full_leaves_no_partial_report() {
+    let d = tmp("full");
+    let out = d.join("r");
+    let demo = repo().join("fixtures/rear-impact-demo.aou");
+    one_line_exit_2(
+        &[
+            "report",
+            demo.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        &[("ATB_AUDIT_FAIL_WRITE_AFTER", "3")],
+        "No space left on device",
+    );
+    assert!(!out.exists(), "no partial report");
+    let left: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .collect();
+    assert!(left.is_empty(), "temporary directory removed: {left:?}");
+    // An existing report survives a failed replacement.
+    let (code, _, _) = run(
+        &[
+            "report",
+            demo.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        &[],
+    );
+    assert_eq!(code, 0);
+    let before = std::fs::read(out.join("index.html")).unwrap();
+    one_line_exit_2(
+        &[
+            "report",
+            demo.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--force",
+        ],
+        &[("ATB_AUDIT_FAIL_WRITE_AFTER", "5")],
+        "No space left on device",
+    );
+    assert_eq!(
+        std::fs::read(out.join("index.html")).unwrap(),
+        before,
+        "old report intact"
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn check_takes_several_files() {
+    let (code, out, err) = run(
+        &[
+            "check",
+            repo().join("fixtures/minimal.aou").to_str().unwrap(),
+            repo()
+                .join("fixtures/rear-impact-demo.aou")
+                .to_str()
+                .unwrap(),
+        ],
+        &[],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert!(out.contains("minimal.aou") && out.contains("rear-impact-demo.aou"));
+}
