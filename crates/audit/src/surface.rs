@@ -38,6 +38,7 @@ pub fn kind_of(name: &str, t: &Thresholds) -> String {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
 

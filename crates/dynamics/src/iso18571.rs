@@ -274,6 +274,7 @@ pub fn rate(c: &[f64], t: &[f64]) -> Rating {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
 
@@ -298,7 +299,7 @@ mod tests {
     fn shifted_curve_phase_score() {
         let n = 200;
         let t = curve(n + 10);
-        let c: Vec<f64> = t.iter().skip(0).copied().collect::<Vec<_>>();
+        let c: Vec<f64> = t.clone();
         let tt: Vec<f64> = t.iter().skip(5).take(n).copied().collect();
         let cc: Vec<f64> = c.iter().take(n).copied().collect();
         let r = rate(&cc, &tt);

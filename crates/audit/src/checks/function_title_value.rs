@@ -149,6 +149,7 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
 
