@@ -89,6 +89,24 @@ pub fn real(i: &[u8]) -> IResult<&[u8], f64> {
 }
 
 fn to_f64(text: &[u8]) -> f64 {
+    // Fast path: plain decimals and `E` exponents are what Rust's parser
+    // reads as they stand (it accepts `5.` and `.5`).
+    let plain = text.iter().enumerate().all(|(k, c)| {
+        c.is_ascii_digit()
+            || *c == b'.'
+            || *c == b'E'
+            || *c == b'e'
+            || ((*c == b'+' || *c == b'-')
+                && (k == 0 || matches!(text.get(k - 1), Some(b'E' | b'e'))))
+    });
+    if plain {
+        if let Some(v) = std::str::from_utf8(text)
+            .ok()
+            .and_then(|t| t.parse::<f64>().ok())
+        {
+            return v;
+        }
+    }
     // Normalise `D` exponents and letterless exponents for Rust's parser.
     let mut s = String::with_capacity(text.len() + 1);
     let mut seen_digit_or_dot = false;

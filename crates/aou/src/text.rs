@@ -135,8 +135,22 @@ pub fn trim_end(mut b: &[u8]) -> &[u8] {
     b
 }
 
+/// First occurrence of `needle` in `hay`. Lines are short (~130 bytes), so
+/// a first-byte scan beats building a substring finder for every call.
 pub fn find(hay: &[u8], needle: &str) -> Option<usize> {
-    memchr::memmem::find(hay, needle.as_bytes())
+    let n = needle.as_bytes();
+    let Some(&first) = n.first() else {
+        return Some(0);
+    };
+    let mut start = 0;
+    while let Some(i) = hay.get(start..).and_then(|h| memchr::memchr(first, h)) {
+        let at = start + i;
+        if hay.get(at..).is_some_and(|h| h.starts_with(n)) {
+            return Some(at);
+        }
+        start = at + 1;
+    }
+    None
 }
 
 /// Bytes to text: UTF-8 when the bytes are valid UTF-8, otherwise Latin-1 (every
