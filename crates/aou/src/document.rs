@@ -223,6 +223,11 @@ pub fn read_named(input: &[u8], name: &str) -> Result<AouFile> {
     read_impl(input, DEFAULT_MAX_INPUT, name)
 }
 
+/// [`read_named`] with an explicit size limit in bytes.
+pub fn read_named_with_limit(input: &[u8], name: &str, max: u64) -> Result<AouFile> {
+    read_impl(input, max, name)
+}
+
 pub fn read_with_limit(input: &[u8], max: u64) -> Result<AouFile> {
     read_impl(input, max, "<input>")
 }

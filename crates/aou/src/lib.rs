@@ -47,8 +47,8 @@ pub use cards::e::{ForceFunction, FunctionKind, FunctionPart};
 pub use cards::f::{slot_roles, PlaneContact, SegmentContact, SlotRole};
 pub use cursor::Warning;
 pub use document::{
-    read, read_named, read_with_limit, AouFile, Companion, Diagnostics, UnparsedBlock,
-    DEFAULT_MAX_INPUT,
+    read, read_named, read_named_with_limit, read_with_limit, AouFile, Companion, Diagnostics,
+    UnparsedBlock, DEFAULT_MAX_INPUT,
 };
 pub use error::ReadError;
 pub use text::Span;
@@ -56,7 +56,23 @@ pub use th::{read_time_histories, Column, SeriesItem, SeriesKind, TimeSeries};
 
 /// Read a file from disk (see [`read`]) with the companion `.tNN` files
 /// its run-files section announces, when they are beside it.
+///
+/// The size limit is [`DEFAULT_MAX_INPUT`] (256 MiB), or
+/// `ATB_AUDIT_MAX_INPUT_MIB` when that environment variable is set.
 pub fn read_path(path: impl AsRef<std::path::Path>) -> Result<AouFile, PathError> {
+    let limit = std::env::var("ATB_AUDIT_MAX_INPUT_MIB")
+        .ok()
+        .and_then(|v| v.trim().parse::<u64>().ok())
+        .map(|m| m.saturating_mul(1024 * 1024))
+        .unwrap_or(DEFAULT_MAX_INPUT);
+    read_path_with_limit(path, limit)
+}
+
+/// [`read_path`] with an explicit size limit in bytes.
+pub fn read_path_with_limit(
+    path: impl AsRef<std::path::Path>,
+    limit: u64,
+) -> Result<AouFile, PathError> {
     let path = path.as_ref();
     let meta = std::fs::metadata(path)
         .map_err(|e| PathError::Io(path.display().to_string(), e.to_string()))?;
@@ -66,12 +82,12 @@ pub fn read_path(path: impl AsRef<std::path::Path>) -> Result<AouFile, PathError
             "is a directory, not a file".into(),
         ));
     }
-    if meta.len() > DEFAULT_MAX_INPUT {
+    if meta.len() > limit {
         return Err(PathError::Read(
             path.display().to_string(),
             ReadError::TooLarge {
                 size: meta.len(),
-                limit: DEFAULT_MAX_INPUT,
+                limit,
             },
         ));
     }

@@ -142,3 +142,13 @@ fn check_takes_several_files() {
     assert_eq!(code, 1, "{err}");
     assert!(out.contains("minimal.aou") && out.contains("rear-impact-demo.aou"));
 }
+
+#[test]
+fn input_size_limit() {
+    let demo = repo().join("fixtures/rear-impact-demo.aou");
+    one_line_exit_2(
+        &["dump", demo.to_str().unwrap()],
+        &[("ATB_AUDIT_MAX_INPUT_MIB", "0")],
+        "more than the limit of 0 bytes",
+    );
+}
