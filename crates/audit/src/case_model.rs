@@ -141,3 +141,76 @@ pub fn backrest_stiffness(file: &AouFile, t: &crate::Thresholds) -> (Option<f64>
     }
     (modeled, measured)
 }
+
+/// A plane-contact force ATB printed, with what is needed to recompute it.
+pub struct PrintedContact {
+    /// `panel 2 Floor_2 vs RF`
+    pub label: String,
+    pub unit: u32,
+    /// Item index within the series.
+    pub item: usize,
+    /// Index into `AouFile::plane_contacts`.
+    pub contact: usize,
+    pub time_ms: Vec<f64>,
+    pub deflection: Vec<f64>,
+    pub printed: Vec<f64>,
+    /// Span of the series' first page and of each row.
+    pub source: atb_aou::Span,
+    pub rows: Vec<atb_aou::Span>,
+}
+
+/// Every printed plane-contact force linked to its F.1 card, with the
+/// reconstruction of it from the printed deflection (FORMAT.md §3, rounding
+/// of 0.001 in the deflection's print).
+pub fn reconstruct_printed_contacts(
+    file: &AouFile,
+) -> Vec<(PrintedContact, atb_dynamics::reconstruct::Reconstruction)> {
+    use atb_aou::{SeriesItem, SeriesKind};
+    let ts = crate::units::time_s(&file.header.units.time).unwrap_or(1.0);
+    let mut out = Vec::new();
+    for s in file
+        .time_histories
+        .iter()
+        .filter(|s| s.kind == SeriesKind::PlaneContact)
+    {
+        for (i, it) in s.items.iter().enumerate() {
+            let SeriesItem::PlaneContact {
+                panel,
+                panel_name,
+                segment_name,
+                contact: Some(k),
+                ..
+            } = it
+            else {
+                continue;
+            };
+            let Some(c) = file.plane_contacts.get(*k) else {
+                continue;
+            };
+            let Some(law) = contact_law(file, &c.functions) else {
+                continue;
+            };
+            let (Some(d), Some(p)) = (s.series(i, "Deflection"), s.series(i, "Normal Force"))
+            else {
+                continue;
+            };
+            let time: Vec<f64> = s.time_ms.iter().map(|t| t / 1000.0 / ts).collect();
+            let r = atb_dynamics::reconstruct::reconstruct(&law, &time, d, p, 0.001);
+            out.push((
+                PrintedContact {
+                    label: format!("panel {panel} {panel_name} vs {segment_name}"),
+                    unit: s.unit,
+                    item: i,
+                    contact: *k,
+                    time_ms: s.time_ms.clone(),
+                    deflection: d.to_vec(),
+                    printed: p.to_vec(),
+                    source: s.source.span,
+                    rows: s.rows.clone(),
+                },
+                r,
+            ));
+        }
+    }
+    out
+}

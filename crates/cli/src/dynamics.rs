@@ -3,13 +3,11 @@
 use std::io::Write;
 use std::path::Path;
 
-use atb_aou::{SeriesItem, SeriesKind};
-use atb_checks::case_model::{backrest_contacts, contact_law, mass_split};
+use atb_checks::case_model::{backrest_contacts, mass_split};
 use atb_checks::units::{parse_speed_m_s, MPH_PER_M_S};
 use atb_dynamics::law::ContactLaw;
 use atb_dynamics::model::RodModel;
 use atb_dynamics::pulse::Pulse;
-use atb_dynamics::reconstruct::reconstruct;
 use atb_dynamics::sweep::{sweep, Drive, SweepSpec};
 use serde::Serialize;
 
@@ -517,73 +515,48 @@ pub fn reconstruct_cmd(
         }
         None => None,
     };
-    let ts = atb_checks::units::time_s(&f.header.units.time).unwrap_or(1.0);
     let mut contacts = Vec::new();
-    for s in f
-        .time_histories
-        .iter()
-        .filter(|s| s.kind == SeriesKind::PlaneContact)
-    {
-        for (i, it) in s.items.iter().enumerate() {
-            let SeriesItem::PlaneContact {
-                panel,
-                segment,
-                segment_name,
-                contact: Some(k),
-                ..
-            } = it
-            else {
-                continue;
-            };
-            if want.is_some_and(|w| w != (*panel, *segment)) {
-                continue;
-            }
-            let Some(c) = f.plane_contacts.get(*k) else {
-                continue;
-            };
-            let Some(law) = contact_law(&f, &c.functions) else {
-                continue;
-            };
-            let (Some(d), Some(p)) = (s.series(i, "Deflection"), s.series(i, "Normal Force"))
-            else {
-                continue;
-            };
-            let time: Vec<f64> = s.time_ms.iter().map(|t| t / 1000.0 / ts).collect();
-            let r = reconstruct(&law, &time, d, p, 0.001);
-            let rows = (0..time.len())
-                .map(|j| {
-                    (
-                        s.time_ms[j],
-                        d[j],
-                        p[j],
-                        r.reconstructed[j],
-                        r.lower[j],
-                        r.upper[j],
-                        r.rate[j],
-                    )
-                })
-                .collect();
-            contacts.push(ReconContact {
-                unit: s.unit,
-                plane: *panel,
-                segment: *segment,
-                segment_name: segment_name.clone(),
-                functions: c.functions,
-                peak_printed: r.peak_printed,
-                rms_error: r.rms_error,
-                max_error: r.max_error,
-                rms_fraction: r.rms_fraction,
-                rms_error_beyond_rounding: r.rms_error_beyond_rounding,
-                max_error_beyond_rounding: r.max_error_beyond_rounding,
-                rms_fraction_beyond_rounding: r.rms_fraction_beyond_rounding,
-                max_error_loading: r.max_error_loading,
-                rms_fraction_inferred_peaks: r.rms_fraction_inferred_peaks,
-                inferred_peaks: r.inferred_peaks,
-                samples_compared: r.samples_compared,
-                rating: r.rating,
-                rows,
-            });
+    for (pc, r) in atb_checks::case_model::reconstruct_printed_contacts(&f) {
+        let Some(c) = f.plane_contacts.get(pc.contact) else {
+            continue;
+        };
+        if want.is_some_and(|w| w != (c.plane, c.contact_segment)) {
+            continue;
         }
+        let rows = (0..pc.time_ms.len())
+            .map(|j| {
+                let g = |v: &[f64]| v.get(j).copied().unwrap_or(f64::NAN);
+                (
+                    g(&pc.time_ms),
+                    g(&pc.deflection),
+                    g(&pc.printed),
+                    g(&r.reconstructed),
+                    g(&r.lower),
+                    g(&r.upper),
+                    g(&r.rate),
+                )
+            })
+            .collect();
+        contacts.push(ReconContact {
+            unit: pc.unit,
+            plane: c.plane,
+            segment: c.contact_segment,
+            segment_name: f.segment_name(c.contact_segment).unwrap_or_default(),
+            functions: c.functions,
+            peak_printed: r.peak_printed,
+            rms_error: r.rms_error,
+            max_error: r.max_error,
+            rms_fraction: r.rms_fraction,
+            rms_error_beyond_rounding: r.rms_error_beyond_rounding,
+            max_error_beyond_rounding: r.max_error_beyond_rounding,
+            rms_fraction_beyond_rounding: r.rms_fraction_beyond_rounding,
+            max_error_loading: r.max_error_loading,
+            rms_fraction_inferred_peaks: r.rms_fraction_inferred_peaks,
+            inferred_peaks: r.inferred_peaks,
+            samples_compared: r.samples_compared,
+            rating: r.rating,
+            rows,
+        });
     }
     if contacts.is_empty() {
         return Err(Fatal(format!("{}: no printed plane-contact force to reconstruct (needs an F.1 Output = 1 contact and its .tNN table)", path.display())));

@@ -1,33 +1,7 @@
 //! `atb-audit check`: exit codes, JSON schema, claimed Δv, config.
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn corpus() -> Option<PathBuf> {
-    let dir = std::env::var_os("ATB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join("../shared/atb/corpus"));
-    dir.is_dir().then_some(dir).or_else(|| {
-        eprintln!("NOTICE: ATB corpus not found; corpus CLI tests skipped");
-        None
-    })
-}
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_atb-audit"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into(),
-        String::from_utf8_lossy(&out.stderr).into(),
-    )
-}
+mod support;
+use support::*;
 
 #[test]
 fn sled_fails_with_exit_1_and_json_schema() {

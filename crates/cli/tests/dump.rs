@@ -1,33 +1,13 @@
 //! `atb-audit dump`: exit codes and messages.
 
-use std::path::PathBuf;
-use std::process::Command;
+mod support;
+use support::*;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_atb-audit"))
-}
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn corpus() -> Option<PathBuf> {
-    let dir = std::env::var_os("ATB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join("../shared/atb/corpus"));
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "NOTICE: ATB corpus not found at {}; corpus tests skipped",
-            dir.display()
-        );
-        None
-    }
-}
-
-fn run(args: &[&std::ffi::OsStr]) -> (i32, String, String) {
-    let out = bin().args(args).output().unwrap();
+fn run_os(args: &[&std::ffi::OsStr]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_atb-audit"))
+        .args(args)
+        .output()
+        .unwrap();
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into(),
@@ -38,7 +18,7 @@ fn run(args: &[&std::ffi::OsStr]) -> (i32, String, String) {
 #[test]
 fn dump_json_of_a_fixture() {
     let p = repo().join("fixtures/minimal.aou");
-    let (code, out, err) = run(&[
+    let (code, out, err) = run_os(&[
         "dump".as_ref(),
         p.as_os_str(),
         "--format".as_ref(),
@@ -53,7 +33,7 @@ fn dump_json_of_a_fixture() {
 #[test]
 fn dump_text_of_sled() {
     let Some(c) = corpus() else { return };
-    let (code, out, _) = run(&["dump".as_ref(), c.join("sled/sledout.aou").as_os_str()]);
+    let (code, out, _) = run_os(&["dump".as_ref(), c.join("sled/sledout.aou").as_os_str()]);
     assert_eq!(code, 0);
     assert!(
         out.contains("units        length IN.  mass LB.  time SEC."),
@@ -81,7 +61,7 @@ fn not_an_aou_exits_2_with_one_line() {
         cases.push((c.join("sled/sled.ain"), "no ATB banner on page 1".into()));
     }
     for (path, want) in cases {
-        let (code, out, err) = run(&["dump".as_ref(), path.as_os_str()]);
+        let (code, out, err) = run_os(&["dump".as_ref(), path.as_os_str()]);
         assert_eq!(code, 2, "{}: {err}", path.display());
         assert!(out.is_empty());
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");
@@ -97,7 +77,7 @@ fn not_an_aou_exits_2_with_one_line() {
 #[test]
 fn series_csv_has_one_header_row_with_units() {
     let Some(c) = corpus() else { return };
-    let (code, out, err) = run(&[
+    let (code, out, err) = run_os(&[
         "series".as_ref(),
         c.join("2657/2657_4.aou").as_os_str(),
         "--unit".as_ref(),
@@ -115,7 +95,7 @@ fn series_csv_has_one_header_row_with_units() {
     );
     assert_eq!(out.lines().count(), 502);
     // The .t31 read on its own gives the same rows.
-    let (code2, out2, _) = run(&[
+    let (code2, out2, _) = run_os(&[
         "series".as_ref(),
         c.join("2657/2657_4.t31").as_os_str(),
         "--csv".as_ref(),
@@ -127,7 +107,7 @@ fn series_csv_has_one_header_row_with_units() {
 #[test]
 fn series_of_a_missing_unit_exits_2() {
     let Some(c) = corpus() else { return };
-    let (code, _, err) = run(&[
+    let (code, _, err) = run_os(&[
         "series".as_ref(),
         c.join("sled/sledout.aou").as_os_str(),
         "--unit".as_ref(),

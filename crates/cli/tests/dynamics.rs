@@ -1,22 +1,10 @@
 //! `atb-audit rod`, `sweep`, `reconstruct`: JSON contracts and the issue-5
 //! acceptance values on the corpus.
 
-use std::path::PathBuf;
+mod support;
+use support::*;
+
 use std::process::Command;
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn corpus() -> Option<PathBuf> {
-    let dir = std::env::var_os("ATB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join("../shared/atb/corpus"));
-    dir.is_dir().then_some(dir).or_else(|| {
-        eprintln!("NOTICE: ATB corpus not found; corpus dynamics tests skipped");
-        None
-    })
-}
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = Command::new(env!("CARGO_BIN_EXE_atb-audit"))

@@ -1,12 +1,10 @@
 //! CLI behaviour under failure (issue 7): each a one-line message, exit
 //! code 2, and never a partial report.
 
-use std::path::PathBuf;
-use std::process::Command;
+mod support;
+use support::*;
 
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+use std::process::Command;
 
 fn run(args: &[&str], env: &[(&str, &str)]) -> (i32, String, String) {
     let mut c = Command::new(env!("CARGO_BIN_EXE_atb-audit"));
@@ -29,16 +27,9 @@ fn one_line_exit_2(args: &[&str], env: &[(&str, &str)], want: &str) {
     assert!(err.contains(want), "{args:?}: {err}");
 }
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("atb-fail-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
 #[test]
 fn unreadable_inputs() {
-    let d = tmp("inputs");
+    let d = support::tmp("atb-fail-test", "inputs");
     let missing = d.join("missing.aou");
     for cmd in ["dump", "check", "report", "series", "reconstruct"] {
         one_line_exit_2(&[cmd, missing.to_str().unwrap()], &[], "No such file");
@@ -54,7 +45,7 @@ fn unreadable_inputs() {
 
 #[test]
 fn output_directory_not_writable() {
-    let d = tmp("outdir");
+    let d = support::tmp("atb-fail-test", "outdir");
     let file = d.join("plain-file");
     std::fs::write(&file, b"x").unwrap();
     let demo = repo().join("fixtures/minimal.aou");
@@ -76,7 +67,7 @@ fn output_directory_not_writable() {
 
 #[test]
 fn disk_full_leaves_no_partial_report() {
-    let d = tmp("full");
+    let d = support::tmp("atb-fail-test", "full");
     let out = d.join("r");
     let demo = repo().join("fixtures/rear-impact-demo.aou");
     one_line_exit_2(

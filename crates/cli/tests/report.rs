@@ -2,29 +2,11 @@
 //! self-containment, figures, evidence links, XSS, well-formedness,
 //! atomicity, batch mode, and a headless-browser rendering.
 
-use std::path::{Path, PathBuf};
+mod support;
+use support::*;
+
+use std::path::Path;
 use std::process::Command;
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn corpus() -> Option<PathBuf> {
-    let dir = std::env::var_os("ATB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join("../shared/atb/corpus"));
-    dir.is_dir().then_some(dir).or_else(|| {
-        eprintln!("NOTICE: ATB corpus not found; corpus report tests skipped");
-        None
-    })
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("atb-report-test-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 fn report(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_atb-audit"))
@@ -127,7 +109,7 @@ fn check_report(dir: &Path, figures: &[&str]) -> String {
 
 #[test]
 fn demo_report() {
-    let d = tmp("demo");
+    let d = support::tmp("atb-report-test", "demo");
     let out = d.join("demo-audit");
     let (code, stdout, err) = report(&[
         repo()
@@ -213,7 +195,7 @@ fn demo_report() {
 #[test]
 fn every_corpus_file_reports() {
     let Some(c) = corpus() else { return };
-    let d = tmp("corpus");
+    let d = support::tmp("atb-report-test", "corpus");
     for (rel, figs) in [
         (
             "sled/sledout.aou",
@@ -256,7 +238,7 @@ fn every_corpus_file_reports() {
 
 #[test]
 fn plane_names_are_escaped() {
-    let d = tmp("xss");
+    let d = support::tmp("atb-report-test", "xss");
     let text = std::fs::read_to_string(repo().join("fixtures/minimal.aou")).unwrap();
     // The name field is 20 characters wide; the script tag fills it.
     let evil = text
@@ -285,7 +267,7 @@ fn plane_names_are_escaped() {
 #[test]
 fn truncated_file_fails_run_completed_or_exits_2_and_never_leaves_a_partial_dir() {
     let Some(c) = corpus() else { return };
-    let d = tmp("trunc");
+    let d = support::tmp("atb-report-test", "trunc");
     let bytes = std::fs::read(c.join("2657/2657_4.aou")).unwrap();
     for (k, cut) in [bytes.len() * 9 / 10, bytes.len() / 3]
         .into_iter()
@@ -323,7 +305,7 @@ fn truncated_file_fails_run_completed_or_exits_2_and_never_leaves_a_partial_dir(
 
 #[test]
 fn batch_report_with_a_bad_file() {
-    let d = tmp("batch");
+    let d = support::tmp("atb-report-test", "batch");
     let inputs = d.join("in");
     std::fs::create_dir_all(&inputs).unwrap();
     std::fs::copy(repo().join("fixtures/minimal.aou"), inputs.join("a.aou")).unwrap();
@@ -360,7 +342,7 @@ fn demo_renders_in_a_browser() {
         );
         return;
     };
-    let d = tmp("browser");
+    let d = support::tmp("atb-report-test", "browser");
     let out = d.join("demo-audit");
     let (code, _, err) = report(&[
         repo()

@@ -3,7 +3,7 @@
 use atb_dynamics::law::ContactLaw;
 use atb_dynamics::model::RodModel;
 use atb_dynamics::pulse::Pulse;
-use atb_dynamics::sweep::{sweep, Drive, SweepSpec};
+use atb_dynamics::sweep::{sweep, SweepSpec};
 use criterion::{criterion_group, criterion_main, Criterion};
 
 const G: f64 = 386.088;
@@ -27,21 +27,7 @@ fn bench(c: &mut Criterion) {
     c.bench_function("rod/half-sine 8.5 mph, 1000 lb/in, 0.3 s", |b| {
         b.iter(|| rod.run().peak_total_contact_force)
     });
-    let spec = SweepSpec {
-        masses,
-        mu: 0.0,
-        g: G,
-        ks: vec![50.0, 75.0, 100.0, 150.0, 200.0, 250.0, 500.0, 1000.0],
-        dvs: [2.0, 4.0, 6.0, 8.0, 10.0]
-            .iter()
-            .map(|m| m * 17.6)
-            .collect(),
-        drive: Drive::ClosingSpeed,
-        joint: 2,
-        levels: vec![50.0, 100.0, 200.0, 300.0],
-        reference_k: 1000.0,
-        t_end: 0.3,
-    };
+    let spec = SweepSpec::paper_grid(masses, G);
     c.bench_function("sweep/default grid 8 k x 5 dv", |b| {
         b.iter(|| sweep(&spec).table.len())
     });

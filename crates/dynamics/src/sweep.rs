@@ -35,6 +35,30 @@ pub struct SweepSpec {
     pub t_end: f64,
 }
 
+impl SweepSpec {
+    /// The paper's grid: k ∈ {50, 75, 100, 150, 200, 250, 500, 1000} lb/in,
+    /// Δv ∈ {2, 4, 6, 8, 10} mph (in in/s), closing-speed drive, no friction,
+    /// shear at the lowest joint, contours at 50/100/200/300 lb, reference
+    /// 1000 lb/in. Units: in, lb, s (masses in lb·s²/in).
+    pub fn paper_grid(masses: Vec<f64>, g: f64) -> Self {
+        SweepSpec {
+            masses,
+            mu: 0.0,
+            g,
+            ks: vec![50.0, 75.0, 100.0, 150.0, 200.0, 250.0, 500.0, 1000.0],
+            dvs: [2.0, 4.0, 6.0, 8.0, 10.0]
+                .iter()
+                .map(|m| m * 17.6)
+                .collect(),
+            drive: Drive::ClosingSpeed,
+            joint: 2,
+            levels: vec![50.0, 100.0, 200.0, 300.0],
+            reference_k: 1000.0,
+            t_end: 0.3,
+        }
+    }
+}
+
 #[derive(Debug, Clone, Serialize)]
 pub struct SweepCell {
     pub k: f64,

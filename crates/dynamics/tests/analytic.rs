@@ -5,7 +5,7 @@ use atb_dynamics::closed_form;
 use atb_dynamics::law::ContactLaw;
 use atb_dynamics::model::RodModel;
 use atb_dynamics::pulse::Pulse;
-use atb_dynamics::sweep::{sweep, Drive, SweepSpec};
+use atb_dynamics::sweep::{sweep, SweepSpec};
 
 const G: f64 = 386.088;
 /// The demo occupant's split (lb): upper torso, neck, head, arms; centre
@@ -130,21 +130,7 @@ fn coupled_variant_approaches_rigid_for_stiff_joints() {
 /// exponents of log(shear) on log(Δv) and log(k) over the default grid.
 #[test]
 fn sweep_exponents() {
-    let spec = SweepSpec {
-        masses: masses(),
-        mu: 0.0,
-        g: G,
-        ks: vec![50.0, 75.0, 100.0, 150.0, 200.0, 250.0, 500.0, 1000.0],
-        dvs: [2.0, 4.0, 6.0, 8.0, 10.0]
-            .iter()
-            .map(|m| m * 17.6)
-            .collect(),
-        drive: Drive::ClosingSpeed,
-        joint: 2,
-        levels: vec![50.0, 100.0, 200.0, 300.0],
-        reference_k: 1000.0,
-        t_end: 0.3,
-    };
+    let spec = SweepSpec::paper_grid(masses(), G);
     let r = sweep(&spec);
     assert_eq!(r.table.len(), 40);
     let fit = |xs: &[f64], ys: &[f64]| {

@@ -2,11 +2,11 @@
 //! sweep for the case's masses and backrest, and the reconstruction of every
 //! printed contact force.
 
-use atb_aou::{AouFile, SeriesItem, SeriesKind};
-use atb_checks::case_model::{contact_law, mass_split};
+use atb_aou::AouFile;
+use atb_checks::case_model::mass_split;
 use atb_checks::{Checklist, Options};
-use atb_dynamics::reconstruct::{reconstruct, Reconstruction};
-use atb_dynamics::sweep::{run_point, sweep, Drive, SweepResult, SweepSpec};
+use atb_dynamics::reconstruct::Reconstruction;
+use atb_dynamics::sweep::{run_point, sweep, SweepResult, SweepSpec};
 
 /// A printed contact force and its reconstruction.
 pub struct ContactRecon {
@@ -70,48 +70,18 @@ pub fn analyse(file: AouFile, source: &[u8], name: &str, opts: &Options) -> Anal
 }
 
 fn reconstructions(f: &AouFile) -> Vec<ContactRecon> {
-    let ts = atb_checks::units::time_s(&f.header.units.time).unwrap_or(1.0);
-    let mut out = Vec::new();
-    for s in f
-        .time_histories
-        .iter()
-        .filter(|s| s.kind == SeriesKind::PlaneContact)
-    {
-        for (i, it) in s.items.iter().enumerate() {
-            let SeriesItem::PlaneContact {
-                panel,
-                panel_name,
-                segment_name,
-                contact: Some(k),
-                ..
-            } = it
-            else {
-                continue;
-            };
-            let Some(c) = f.plane_contacts.get(*k) else {
-                continue;
-            };
-            let Some(law) = contact_law(f, &c.functions) else {
-                continue;
-            };
-            let (Some(d), Some(p)) = (s.series(i, "Deflection"), s.series(i, "Normal Force"))
-            else {
-                continue;
-            };
-            let time: Vec<f64> = s.time_ms.iter().map(|t| t / 1000.0 / ts).collect();
-            let result = reconstruct(&law, &time, d, p, 0.001);
-            out.push(ContactRecon {
-                label: format!("panel {panel} {panel_name} vs {segment_name}"),
-                unit: s.unit,
-                item: i,
-                time_ms: s.time_ms.clone(),
-                deflection: d.to_vec(),
-                printed: p.to_vec(),
-                result,
-            });
-        }
-    }
-    out
+    atb_checks::case_model::reconstruct_printed_contacts(f)
+        .into_iter()
+        .map(|(pc, result)| ContactRecon {
+            label: pc.label,
+            unit: pc.unit,
+            item: pc.item,
+            time_ms: pc.time_ms,
+            deflection: pc.deflection,
+            printed: pc.printed,
+            result,
+        })
+        .collect()
 }
 
 const G: f64 = 386.088;
@@ -124,21 +94,7 @@ fn case_sweep(f: &AouFile, opts: &Options) -> Option<CaseSweep> {
         [67.3, 6.2, 78.7]
     };
     let t = &opts.thresholds;
-    let spec = SweepSpec {
-        masses: weights.iter().map(|x| x / G).collect(),
-        mu: 0.0,
-        g: G,
-        ks: vec![50.0, 75.0, 100.0, 150.0, 200.0, 250.0, 500.0, 1000.0],
-        dvs: [2.0, 4.0, 6.0, 8.0, 10.0]
-            .iter()
-            .map(|m| m * 17.6)
-            .collect(),
-        drive: Drive::ClosingSpeed,
-        joint: 2,
-        levels: vec![50.0, 100.0, 200.0, 300.0],
-        reference_k: 1000.0,
-        t_end: 0.3,
-    };
+    let spec = SweepSpec::paper_grid(weights.iter().map(|x| x / G).collect(), G);
     let result = sweep(&spec);
     let (modeled, measured) = atb_checks::case_model::backrest_stiffness(f, t);
     let predicted = match (modeled, measured) {

@@ -1,0 +1,47 @@
+//! Shared by the CLI tests: where the repository and the corpus are, and how
+//! to run the binary.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+use std::process::Command;
+
+pub fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// `../shared/atb/corpus` (or `$ATB_CORPUS`); `None`, with a notice, when absent.
+pub fn corpus() -> Option<PathBuf> {
+    let dir = std::env::var_os("ATB_CORPUS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo().join("../shared/atb/corpus"));
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        eprintln!(
+            "NOTICE: ATB corpus not found at {}; corpus CLI tests skipped",
+            dir.display()
+        );
+        None
+    }
+}
+
+/// Run the binary: exit code, stdout, stderr.
+pub fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_atb-audit"))
+        .args(args)
+        .output()
+        .expect("run atb-audit");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+/// A fresh temporary directory for one test.
+pub fn tmp(prefix: &str, name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("{prefix}-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
