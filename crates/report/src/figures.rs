@@ -44,6 +44,34 @@ fn colour(i: usize) -> RGBColor {
     PALETTE[i % PALETTE.len()]
 }
 
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The common chart: optional title, axes with their descriptions (units).
+fn chart<'a, 'b>(
+    area: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+    title: Option<&str>,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<Chart<'a, 'b>, Box<dyn std::error::Error>> {
+    let mut b = ChartBuilder::on(area);
+    if let Some(t) = title {
+        b.caption(t, (FONT, 18));
+    }
+    let mut c = b
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x, y)?;
+    c.configure_mesh().x_desc(x_desc).y_desc(y_desc).draw()?;
+    Ok(c)
+}
+
 fn svg(
     w: u32,
     h: u32,
@@ -167,16 +195,14 @@ fn pulse(a: &Analysis) -> Vec<Figure> {
         let vel_u = format!("{l}/{t}");
         let s = svg(W, H + 160, |root| {
             let (top, bottom) = root.split_vertically(280);
-            let mut c = ChartBuilder::on(&top)
-                .caption(format!("Vehicle pulse: {}", v.title), (FONT, 18))
-                .margin(10)
-                .x_label_area_size(35)
-                .y_label_area_size(60)
-                .build_cartesian_2d(span(time.iter().copied()), span(acc.iter().copied()))?;
-            c.configure_mesh()
-                .x_desc("time (ms)")
-                .y_desc("deceleration (G)")
-                .draw()?;
+            let mut c = chart(
+                &top,
+                Some(&format!("Vehicle pulse: {}", v.title)),
+                span(time.iter().copied()),
+                span(acc.iter().copied()),
+                "time (ms)",
+                "deceleration (G)",
+            )?;
             c.draw_series(LineSeries::new(
                 time.iter().copied().zip(acc.iter().copied()),
                 colour(0).stroke_width(2),
@@ -187,18 +213,14 @@ fn pulse(a: &Analysis) -> Vec<Figure> {
                     .zip(acc.iter().copied())
                     .map(|p| Circle::new(p, 3, colour(0).filled())),
             )?;
-            let mut c2 = ChartBuilder::on(&bottom)
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(60)
-                .build_cartesian_2d(
-                    span(time.iter().copied()),
-                    span(vel.iter().copied().chain(integ.iter().copied())),
-                )?;
-            c2.configure_mesh()
-                .x_desc("time (ms)")
-                .y_desc(format!("velocity ({vel_u})"))
-                .draw()?;
+            let mut c2 = chart(
+                &bottom,
+                None,
+                span(time.iter().copied()),
+                span(vel.iter().copied().chain(integ.iter().copied())),
+                "time (ms)",
+                &format!("velocity ({vel_u})"),
+            )?;
             c2.draw_series(LineSeries::new(
                 time.iter().copied().zip(vel.iter().copied()),
                 colour(1).stroke_width(2),
@@ -274,16 +296,14 @@ fn planes(a: &Analysis) -> Vec<Figure> {
     }
     let s = svg(W, H + 100, |root| {
         // z points down in ATB: plot −z upward so the picture stands upright.
-        let mut c = ChartBuilder::on(&root)
-            .caption("Contact planes, side view (x–z)", (FONT, 18))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(span(xs.iter().copied()), span(zs.iter().map(|z| -z)))?;
-        c.configure_mesh()
-            .x_desc(format!("x ({l})"))
-            .y_desc(format!("−z, up ({l})"))
-            .draw()?;
+        let mut c = chart(
+            &root,
+            Some("Contact planes, side view (x–z)"),
+            span(xs.iter().copied()),
+            span(zs.iter().map(|z| -z)),
+            &format!("x ({l})"),
+            &format!("−z, up ({l})"),
+        )?;
         for (i, p) in f.planes.iter().enumerate() {
             let [p1, p2, p3] = p.points;
             let p4 = [
@@ -419,19 +439,14 @@ fn force_deflection(a: &Analysis) -> Vec<Figure> {
         };
         let s = svg(W, H, |root| {
             let yr = span(pts.iter().map(|p| p.1).chain(std::iter::once(0.0)));
-            let mut c = ChartBuilder::on(&root)
-                .caption(
-                    format!("F1: function {} {}", func.number, func.title),
-                    (FONT, 18),
-                )
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(span(pts.iter().map(|p| p.0)), yr.clone())?;
-            c.configure_mesh()
-                .x_desc(format!("deflection C ({l})"))
-                .y_desc(format!("force ({force})"))
-                .draw()?;
+            let mut c = chart(
+                &root,
+                Some(&format!("F1: function {} {}", func.number, func.title)),
+                span(pts.iter().map(|p| p.0)),
+                yr.clone(),
+                &format!("deflection C ({l})"),
+                &format!("force ({force})"),
+            )?;
             if let Some(x0) = extrap_from {
                 c.draw_series(std::iter::once(Rectangle::new(
                     [(x0, yr.start), (end.min(hi), yr.end)],
@@ -517,22 +532,14 @@ fn rate_functions(a: &Analysis) -> Vec<Figure> {
             _ => vec![],
         };
         let s = svg(W, H, |root| {
-            let mut c = ChartBuilder::on(&root)
-                .caption(
-                    format!("Rate function {} {}", func.number, func.title),
-                    (FONT, 18),
-                )
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(60)
-                .build_cartesian_2d(
-                    span(pts.iter().map(|p| p.0)),
-                    span(pts.iter().map(|p| p.1).chain(std::iter::once(0.0))),
-                )?;
-            c.configure_mesh()
-                .x_desc(format!("deflection rate Ċ ({l}/{t})"))
-                .y_desc("factor (dimensionless)")
-                .draw()?;
+            let mut c = chart(
+                &root,
+                Some(&format!("Rate function {} {}", func.number, func.title)),
+                span(pts.iter().map(|p| p.0)),
+                span(pts.iter().map(|p| p.1).chain(std::iter::once(0.0))),
+                &format!("deflection rate Ċ ({l}/{t})"),
+                "factor (dimensionless)",
+            )?;
             c.draw_series(LineSeries::new(pts.clone(), colour(0).stroke_width(2)))?;
             c.draw_series(tab.iter().map(|p| Circle::new(*p, 4, colour(1).filled())))?;
             Ok(())
@@ -579,28 +586,23 @@ fn combined_law(a: &Analysis) -> Vec<Figure> {
             .map(|r| cs.iter().map(|x| (*x, lw.force(*x, *r))).collect())
             .collect();
         let s = svg(W, H, |root| {
-            let mut ch = ChartBuilder::on(&root)
-                .caption(
-                    format!("Combined law F1 + F2·F3 + F4: functions {:?}", key),
-                    (FONT, 18),
-                )
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(
-                    0.0..end,
-                    span(
-                        series
-                            .iter()
-                            .flatten()
-                            .map(|p| p.1)
-                            .chain(std::iter::once(0.0)),
-                    ),
-                )?;
-            ch.configure_mesh()
-                .x_desc(format!("deflection C ({l})"))
-                .y_desc(format!("normal force ({force})"))
-                .draw()?;
+            let mut ch = chart(
+                &root,
+                Some(&format!(
+                    "Combined law F1 + F2·F3 + F4: functions {:?}",
+                    key
+                )),
+                0.0..end,
+                span(
+                    series
+                        .iter()
+                        .flatten()
+                        .map(|p| p.1)
+                        .chain(std::iter::once(0.0)),
+                ),
+                &format!("deflection C ({l})"),
+                &format!("normal force ({force})"),
+            )?;
             for (i, (r, pts)) in rates.iter().zip(&series).enumerate() {
                 ch.draw_series(LineSeries::new(pts.clone(), colour(i).stroke_width(2)))?
                     .label(format!("Ċ = {r} {l}/{t}"))
@@ -653,19 +655,14 @@ fn time_history_figures(a: &Analysis) -> Vec<Figure> {
             .filter(|(c, _)| *c > 0.0)
             .collect();
         let s1 = svg(W, H, |root| {
-            let mut c = ChartBuilder::on(&root)
-                .caption(
-                    format!("Deflection rate vs deflection: {}", r.label),
-                    (FONT, 18),
-                )
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(60)
-                .build_cartesian_2d(span(pts.iter().map(|p| p.0)), span(pts.iter().map(|p| p.1)))?;
-            c.configure_mesh()
-                .x_desc(format!("deflection C ({l})"))
-                .y_desc(format!("rate Ċ ({l}/{t}), finite difference"))
-                .draw()?;
+            let mut c = chart(
+                &root,
+                Some(&format!("Deflection rate vs deflection: {}", r.label)),
+                span(pts.iter().map(|p| p.0)),
+                span(pts.iter().map(|p| p.1)),
+                &format!("deflection C ({l})"),
+                &format!("rate Ċ ({l}/{t}), finite difference"),
+            )?;
             c.draw_series(LineSeries::new(pts.clone(), colour(0)))?;
             c.draw_series(pts.iter().map(|p| Circle::new(*p, 2, colour(0).filled())))?;
             Ok(())
@@ -693,28 +690,23 @@ fn time_history_figures(a: &Analysis) -> Vec<Figure> {
         });
         let tm = &r.time_ms;
         let s2 = svg(W, H, |root| {
-            let mut c = ChartBuilder::on(&root)
-                .caption(
-                    format!("Reconstructed vs printed normal force: {}", r.label),
-                    (FONT, 18),
-                )
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(
-                    span(tm.iter().copied()),
-                    span(
-                        r.printed
-                            .iter()
-                            .copied()
-                            .chain(r.result.upper.iter().copied())
-                            .chain(std::iter::once(0.0)),
-                    ),
-                )?;
-            c.configure_mesh()
-                .x_desc("time (ms)")
-                .y_desc(format!("normal force ({force})"))
-                .draw()?;
+            let mut c = chart(
+                &root,
+                Some(&format!(
+                    "Reconstructed vs printed normal force: {}",
+                    r.label
+                )),
+                span(tm.iter().copied()),
+                span(
+                    r.printed
+                        .iter()
+                        .copied()
+                        .chain(r.result.upper.iter().copied())
+                        .chain(std::iter::once(0.0)),
+                ),
+                "time (ms)",
+                &format!("normal force ({force})"),
+            )?;
             c.draw_series(
                 tm.iter()
                     .zip(r.result.lower.iter().zip(&r.result.upper))
@@ -802,19 +794,14 @@ fn time_history_figures(a: &Analysis) -> Vec<Figure> {
             .map(|c| c.unit.clone())
             .unwrap_or_default();
         let svgs = svg(W, H, |root| {
-            let mut c = ChartBuilder::on(&root)
-                .caption(format!("Joint force: {label}"), (FONT, 18))
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(
-                    span(s.time_ms.iter().copied()),
-                    span(cols.iter().flat_map(|c| c.1.iter().copied())),
-                )?;
-            c.configure_mesh()
-                .x_desc("time (ms)")
-                .y_desc(format!("joint force ({unit})"))
-                .draw()?;
+            let mut c = chart(
+                &root,
+                Some(&format!("Joint force: {label}")),
+                span(s.time_ms.iter().copied()),
+                span(cols.iter().flat_map(|c| c.1.iter().copied())),
+                "time (ms)",
+                &format!("joint force ({unit})"),
+            )?;
             for (i, (n, v)) in cols.iter().enumerate() {
                 c.draw_series(LineSeries::new(
                     s.time_ms.iter().copied().zip(v.iter().copied()),
@@ -879,25 +866,17 @@ fn fingerprints(a: &Analysis) -> Vec<Figure> {
             _ => continue,
         };
         let s = svg(W, H, |root| {
-            let mut c = ChartBuilder::on(&root)
-                .caption(
-                    format!(
-                        "Function {} vs ATB example function {}",
-                        func.number, twin.number
-                    ),
-                    (FONT, 18),
-                )
-                .margin(10)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(
-                    span(case_pts.iter().map(|p| p.0)),
-                    span(case_pts.iter().chain(&twin_pts).map(|p| p.1)),
-                )?;
-            c.configure_mesh()
-                .x_desc("argument (deflection or rate, file units)")
-                .y_desc("function value (file units)")
-                .draw()?;
+            let mut c = chart(
+                &root,
+                Some(&format!(
+                    "Function {} vs ATB example function {}",
+                    func.number, twin.number
+                )),
+                span(case_pts.iter().map(|p| p.0)),
+                span(case_pts.iter().chain(&twin_pts).map(|p| p.1)),
+                "argument (deflection or rate, file units)",
+                "function value (file units)",
+            )?;
             c.draw_series(LineSeries::new(
                 twin_pts.clone(),
                 colour(1).stroke_width(4).filled(),
@@ -952,24 +931,19 @@ fn sweep_figures(a: &Analysis) -> Vec<Figure> {
     let mph = |v: f64| v * 0.0254 * atb_checks::units::MPH_PER_M_S;
     let mut out = Vec::new();
     let s1 = svg(W, H, |root| {
-        let mut c = ChartBuilder::on(&root)
-            .caption("Rod model: peak lumbar shear vs Δv", (FONT, 18))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
-            .build_cartesian_2d(
-                span(dvs.iter().map(|v| mph(*v))),
-                span(
-                    sw.table
-                        .iter()
-                        .map(|c| c.peak_shear)
-                        .chain(std::iter::once(0.0)),
-                ),
-            )?;
-        c.configure_mesh()
-            .x_desc("Δv (mph)")
-            .y_desc("peak shear at the lower joint (lb)")
-            .draw()?;
+        let mut c = chart(
+            &root,
+            Some("Rod model: peak lumbar shear vs Δv"),
+            span(dvs.iter().map(|v| mph(*v))),
+            span(
+                sw.table
+                    .iter()
+                    .map(|c| c.peak_shear)
+                    .chain(std::iter::once(0.0)),
+            ),
+            "Δv (mph)",
+            "peak shear at the lower joint (lb)",
+        )?;
         for (i, k) in ks.iter().enumerate() {
             let pts: Vec<(f64, f64)> = sw
                 .table
@@ -1011,16 +985,14 @@ fn sweep_figures(a: &Analysis) -> Vec<Figure> {
         csv: csv1,
     });
     let s2 = svg(W, H, |root| {
-        let mut c = ChartBuilder::on(&root)
-            .caption("Iso-shear contours (lb)", (FONT, 18))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
-            .build_cartesian_2d(span(dvs.iter().map(|v| mph(*v))), span(ks.iter().copied()))?;
-        c.configure_mesh()
-            .x_desc("Δv (mph)")
-            .y_desc("backrest stiffness k (lb/in)")
-            .draw()?;
+        let mut c = chart(
+            &root,
+            Some("Iso-shear contours (lb)"),
+            span(dvs.iter().map(|v| mph(*v))),
+            span(ks.iter().copied()),
+            "Δv (mph)",
+            "backrest stiffness k (lb/in)",
+        )?;
         for (i, line) in sw.contours.iter().enumerate() {
             for (j, pl) in line.lines.iter().enumerate() {
                 let s = c.draw_series(LineSeries::new(
@@ -1058,28 +1030,23 @@ fn sweep_figures(a: &Analysis) -> Vec<Figure> {
         csv: csv2,
     });
     let s3 = svg(W, H, |root| {
-        let mut c = ChartBuilder::on(&root)
-            .caption(
-                format!("Amplification of shear: {} lb/in over k", sw.reference_k),
-                (FONT, 18),
-            )
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
-            .build_cartesian_2d(
-                span(dvs.iter().map(|v| mph(*v))),
-                span(
-                    sw.amplification
-                        .iter()
-                        .map(|a| a.factor)
-                        .chain(cs.predicted.iter().map(|p| p.1))
-                        .chain(std::iter::once(1.0)),
-                ),
-            )?;
-        c.configure_mesh()
-            .x_desc("Δv (mph)")
-            .y_desc("amplification factor (dimensionless)")
-            .draw()?;
+        let mut c = chart(
+            &root,
+            Some(&format!(
+                "Amplification of shear: {} lb/in over k",
+                sw.reference_k
+            )),
+            span(dvs.iter().map(|v| mph(*v))),
+            span(
+                sw.amplification
+                    .iter()
+                    .map(|a| a.factor)
+                    .chain(cs.predicted.iter().map(|p| p.1))
+                    .chain(std::iter::once(1.0)),
+            ),
+            "Δv (mph)",
+            "amplification factor (dimensionless)",
+        )?;
         for (i, k) in ks.iter().enumerate().filter(|(_, k)| **k != sw.reference_k) {
             let pts: Vec<(f64, f64)> = sw
                 .amplification
@@ -1137,20 +1104,14 @@ fn convergence(a: &Analysis) -> Vec<Figure> {
     segs.dedup();
     let t = &f.header.units.time;
     let s = svg(W, H, |root| {
-        let mut c = ChartBuilder::on(&root)
-            .caption("Integrator convergence failures over time", (FONT, 18))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
-            .build_cartesian_2d(
-                span(cf.iter().map(|c| c.time_s).chain(std::iter::once(0.0))),
-                -0.5..(segs.len() as f64 - 0.5),
-            )?;
-        c.configure_mesh()
-            .x_desc(format!("time ({t})"))
-            .y_desc("segment (index in legend)")
-            .y_labels(segs.len().max(1))
-            .draw()?;
+        let mut c = chart(
+            &root,
+            Some("Integrator convergence failures over time"),
+            span(cf.iter().map(|c| c.time_s).chain(std::iter::once(0.0))),
+            -0.5..(segs.len() as f64 - 0.5),
+            &format!("time ({t})"),
+            "segment (index in legend)",
+        )?;
         for (i, sname) in segs.iter().enumerate() {
             let pts: Vec<(f64, f64)> = cf
                 .iter()

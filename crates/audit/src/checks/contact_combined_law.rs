@@ -218,7 +218,7 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             v.span,
         ));
         let k_lb = secant_max.0 * c.stiffness_to_lb_in;
-        let checked = t.checked_surfaces.iter().any(|s| *s == v.surface);
+        let checked = t.checked_surfaces.contains(&v.surface);
         let mut status = Status::Pass;
         let mut why = Vec::new();
         if dom.0 >= t.rate_dominance_factor {

@@ -49,7 +49,7 @@ pub fn breaks(points: &[[f64; 2]], factor: f64) -> Vec<Break> {
             let (a, b) = (w.first()?, w.get(1)?);
             let jump = a.2 > 0.0 && b.2 > factor * a.2;
             let widen = (b.1 - b.0) > factor * (a.1 - a.0);
-            (jump || widen).then(|| Break {
+            (jump || widen).then_some(Break {
                 at: b.0,
                 slope_before: a.2,
                 slope_after: b.2,
@@ -196,7 +196,7 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                 ));
             }
         }
-        let checked = t.checked_surfaces.iter().any(|s| *s == v.surface);
+        let checked = t.checked_surfaces.contains(&v.surface);
         let status = if !checked {
             Status::Info
         } else if kmax_lb > t.stiffness_fail_lb_in {
