@@ -143,3 +143,44 @@ fn input_size_limit() {
         "more than the limit of 0 bytes",
     );
 }
+
+/// A real full disk: a 64 KiB tmpfs (needs root; otherwise the injected
+/// failure above covers the same path).
+#[test]
+fn real_full_disk_on_a_tiny_tmpfs() {
+    let d = support::tmp("atb-fail-test", "tmpfs");
+    let mnt = d.join("mnt");
+    std::fs::create_dir_all(&mnt).unwrap();
+    let ok = std::process::Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=64k", "tmpfs"])
+        .arg(&mnt)
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        eprintln!(
+            "NOTICE: cannot mount a tmpfs here; real disk-full test skipped (injected test ran)"
+        );
+        let _ = std::fs::remove_dir_all(&d);
+        return;
+    }
+    let out = mnt.join("r");
+    let demo = repo().join("fixtures/rear-impact-demo.aou");
+    let (code, _, err) = run(
+        &[
+            "report",
+            demo.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        &[],
+    );
+    let left: Vec<_> = std::fs::read_dir(&mnt)
+        .map(|r| r.filter_map(|e| e.ok()).map(|e| e.file_name()).collect())
+        .unwrap_or_default();
+    let _ = std::process::Command::new("umount").arg(&mnt).status();
+    let _ = std::fs::remove_dir_all(&d);
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("No space left on device"), "{err}");
+    assert!(left.is_empty(), "nothing left on the full disk: {left:?}");
+}
