@@ -136,6 +136,34 @@ fn csv_header(cols: &[String]) -> String {
         .join(",")
 }
 
+/// The legend box every figure uses.
+fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, pos: SeriesLabelPosition) -> DrawResult {
+    c.configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(pos)
+        .draw()?;
+    Ok(())
+}
+
+/// Part 1's tabulated points, for marking them on a curve.
+fn tabulated(func: &ForceFunction) -> Vec<(f64, f64)> {
+    match func.parts.first() {
+        Some(FunctionPart::Table { points, .. }) => points.iter().map(|p| (p[0], p[1])).collect(),
+        _ => vec![],
+    }
+}
+
+/// A two-column CSV of a curve.
+fn points_csv(header: String, pts: &[(f64, f64)]) -> String {
+    let mut csv = header + "\n";
+    for p in pts {
+        csv += &csv_row(&[p.0, p.1]);
+        csv.push('\n');
+    }
+    csv
+}
+
 fn units(f: &AouFile) -> (String, String, String) {
     let u = &f.header.units;
     (u.length.clone(), u.mass.clone(), u.time.clone())
@@ -243,11 +271,7 @@ fn pulse(a: &Analysis) -> Vec<Figure> {
                     BLACK.mix(0.4),
                 ))?;
             }
-            c2.configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()?;
+            legend(&mut c2, SeriesLabelPosition::UpperRight)?;
             Ok(())
         });
         let mut csv = csv_header(&[
@@ -340,11 +364,7 @@ fn planes(a: &Analysis) -> Vec<Figure> {
                 .iter()
                 .map(|g| Circle::new((g.position[0], -g.position[2]), 2, BLACK.filled())),
         )?;
-        c.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
+        legend(&mut c, SeriesLabelPosition::UpperRight)?;
         Ok(())
     });
     let mut csv = csv_header(&[
@@ -423,12 +443,7 @@ fn force_deflection(a: &Analysis) -> Vec<Figure> {
         let end = func.range_end();
         let hi = (end * 1.25).max(1e-6);
         let pts = curve_points(func, 0.0_f64.min(func.d0()), hi);
-        let tab: Vec<(f64, f64)> = match func.parts.first() {
-            Some(FunctionPart::Table { points, .. }) => {
-                points.iter().map(|p| (p[0], p[1])).collect()
-            }
-            _ => vec![],
-        };
+        let tab = tabulated(func);
         let extrap_from = match func.parts.first() {
             Some(FunctionPart::Table { points, .. }) => {
                 breaks(points, a.checklist.thresholds.slope_jump_factor)
@@ -483,18 +498,13 @@ fn force_deflection(a: &Analysis) -> Vec<Figure> {
             c.draw_series(tab.iter().map(|p| Circle::new(*p, 4, colour(1).filled())))?
                 .label("tabulated points")
                 .legend(|(x, y)| Circle::new((x + 10, y), 4, colour(1).filled()));
-            c.configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperLeft)
-                .draw()?;
+            legend(&mut c, SeriesLabelPosition::UpperLeft)?;
             Ok(())
         });
-        let mut csv = csv_header(&[format!("deflection ({l})"), format!("F{n} ({force})")]) + "\n";
-        for p in &pts {
-            csv += &csv_row(&[p.0, p.1]);
-            csv.push('\n');
-        }
+        let csv = points_csv(
+            csv_header(&[format!("deflection ({l})"), format!("F{n} ({force})")]),
+            &pts,
+        );
         out.push(Figure {
             id: format!("f1-{n}"),
             section: "contact.stiffness".into(),
@@ -525,12 +535,7 @@ fn rate_functions(a: &Analysis) -> Vec<Figure> {
             .max(func.breakpoints().last().copied().unwrap_or(1.0))
             * 1.1;
         let pts = curve_points(func, lo, hi);
-        let tab: Vec<(f64, f64)> = match func.parts.first() {
-            Some(FunctionPart::Table { points, .. }) => {
-                points.iter().map(|p| (p[0], p[1])).collect()
-            }
-            _ => vec![],
-        };
+        let tab = tabulated(func);
         let s = svg(W, H, |root| {
             let mut c = chart(
                 &root,
@@ -544,11 +549,10 @@ fn rate_functions(a: &Analysis) -> Vec<Figure> {
             c.draw_series(tab.iter().map(|p| Circle::new(*p, 4, colour(1).filled())))?;
             Ok(())
         });
-        let mut csv = csv_header(&[format!("rate ({l}/{t})"), format!("F{n}")]) + "\n";
-        for p in &pts {
-            csv += &csv_row(&[p.0, p.1]);
-            csv.push('\n');
-        }
+        let csv = points_csv(
+            csv_header(&[format!("rate ({l}/{t})"), format!("F{n}")]),
+            &pts,
+        );
         out.push(Figure {
             id: format!("rate-{n}"),
             section: "function.rate_factor_shape".into(),
@@ -608,11 +612,7 @@ fn combined_law(a: &Analysis) -> Vec<Figure> {
                     .label(format!("Ċ = {r} {l}/{t}"))
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour(i)));
             }
-            ch.configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperLeft)
-                .draw()?;
+            legend(&mut ch, SeriesLabelPosition::UpperLeft)?;
             Ok(())
         });
         let mut header = vec![format!("deflection ({l})")];
@@ -730,11 +730,7 @@ fn time_history_figures(a: &Analysis) -> Vec<Figure> {
             ))?
             .label("recomputed from the printed deflection")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour(1)));
-            c.configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()?;
+            legend(&mut c, SeriesLabelPosition::UpperRight)?;
             Ok(())
         });
         let mut csv2 = csv_header(&[
@@ -810,10 +806,7 @@ fn time_history_figures(a: &Analysis) -> Vec<Figure> {
                 .label(n.as_str())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour(i)));
             }
-            c.configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()?;
+            legend(&mut c, SeriesLabelPosition::UpperRight)?;
             Ok(())
         });
         let mut header = vec!["time (ms)".to_string()];
@@ -886,10 +879,7 @@ fn fingerprints(a: &Analysis) -> Vec<Figure> {
             c.draw_series(LineSeries::new(case_pts.clone(), colour(0).stroke_width(2)))?
                 .label(format!("case function {} {}", func.number, func.title))
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour(0)));
-            c.configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()?;
+            legend(&mut c, SeriesLabelPosition::UpperRight)?;
             Ok(())
         });
         let mut csv = "argument,case function,example function\n".to_string();
@@ -956,11 +946,7 @@ fn sweep_figures(a: &Analysis) -> Vec<Figure> {
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour(i)));
             c.draw_series(pts.iter().map(|p| Circle::new(*p, 3, colour(i).filled())))?;
         }
-        c.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()?;
+        legend(&mut c, SeriesLabelPosition::UpperLeft)?;
         Ok(())
     });
     let mut csv1 =
@@ -1006,11 +992,7 @@ fn sweep_figures(a: &Analysis) -> Vec<Figure> {
                 }
             }
         }
-        c.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
+        legend(&mut c, SeriesLabelPosition::UpperRight)?;
         Ok(())
     });
     let mut csv2 = "level (lb),polyline,dv (mph),k (lb/in)\n".to_string();
@@ -1067,11 +1049,7 @@ fn sweep_figures(a: &Analysis) -> Vec<Figure> {
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
             c.draw_series(pts.iter().map(|p| Circle::new(*p, 4, BLACK.filled())))?;
         }
-        c.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
+        legend(&mut c, SeriesLabelPosition::UpperRight)?;
         Ok(())
     });
     let mut csv3 = "k (lb/in),dv (mph),amplification\n".to_string();
@@ -1122,10 +1100,7 @@ fn convergence(a: &Analysis) -> Vec<Figure> {
                 .label(format!("{i}: {sname}"))
                 .legend(move |(x, y)| Circle::new((x + 10, y), 4, colour(i).filled()));
         }
-        c.configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut c, SeriesLabelPosition::UpperRight)?;
         Ok(())
     });
     let mut csv = csv_header(&[
