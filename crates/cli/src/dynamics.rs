@@ -486,6 +486,7 @@ struct ReconContact {
     max_error_loading: f64,
     rms_fraction_inferred_peaks: f64,
     inferred_peaks: usize,
+    max_error_loading_inferred: f64,
     samples_compared: usize,
     rating: atb_dynamics::iso18571::Rating,
     #[serde(skip)]
@@ -553,6 +554,7 @@ pub fn reconstruct_cmd(
             max_error_loading: r.max_error_loading,
             rms_fraction_inferred_peaks: r.rms_fraction_inferred_peaks,
             inferred_peaks: r.inferred_peaks,
+            max_error_loading_inferred: r.max_error_loading_inferred,
             samples_compared: r.samples_compared,
             rating: r.rating,
             rows,

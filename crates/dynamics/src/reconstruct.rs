@@ -46,6 +46,8 @@ pub struct Reconstruction {
     pub with_inferred_peaks: Vec<f64>,
     pub rms_fraction_inferred_peaks: f64,
     pub inferred_peaks: usize,
+    /// Largest error on the loading branch of the inferred-peaks estimate.
+    pub max_error_loading_inferred: f64,
     pub samples_compared: usize,
     pub rating: Rating,
 }
@@ -80,6 +82,7 @@ fn history(
             _ => 0.0,
         };
         let was_loading = c > h.dref;
+        let mut inferred_here = false;
         if c > 0.0 {
             law.update(&mut h, c);
         }
@@ -108,13 +111,14 @@ fn history(
                     if best < (strict - p).abs() / 2.0 {
                         h = bh;
                         inf.count += 1;
+                        inferred_here = true;
                     }
                 }
             }
         }
         out.push(law.force(&h, c, rate));
         rates.push(rate);
-        loading.push(c > 0.0 && was_loading);
+        loading.push(c > 0.0 && was_loading && !inferred_here);
         states.push(h.clone());
         // A contact not touching resets its previous deflection to 0.
         prev_c = c.max(0.0);
@@ -148,7 +152,13 @@ pub fn reconstruct(
         step: half,
         count: 0,
     };
-    let (inferred, _, _, _) = history(law, time, deflection, 0.0, Some(&mut inf));
+    let (inferred, _, inferred_loading, _) = history(law, time, deflection, 0.0, Some(&mut inf));
+    let max_error_loading_inferred = (0..n)
+        .filter(|k| inferred_loading.get(*k).copied().unwrap_or(false))
+        .map(|k| {
+            (inferred.get(k).copied().unwrap_or(0.0) - printed.get(k).copied().unwrap_or(0.0)).abs()
+        })
+        .fold(0.0, f64::max);
     let mut lower = Vec::with_capacity(n);
     let mut upper = Vec::with_capacity(n);
     for k in 0..n {
@@ -258,6 +268,7 @@ pub fn reconstruct(
         with_inferred_peaks: inferred,
         rms_fraction_inferred_peaks: frac(rmsi),
         inferred_peaks: inf.count,
+        max_error_loading_inferred,
         samples_compared: count,
     }
 }
