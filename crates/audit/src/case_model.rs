@@ -107,14 +107,23 @@ pub fn backrest_contacts(file: &AouFile, t: &crate::Thresholds) -> Vec<(usize, u
         .collect()
 }
 
-/// The backrest stiffness the case models and the one it measured, in the
-/// file's force/length units: the largest effective secant stiffness of a
-/// seat-back contact's combined law (peak over the configured rates, within
-/// the first `stiffness_default_range_in`), and the secant stiffness of F1's
-/// measured range (up to the table's first slope or spacing break).
-pub fn backrest_stiffness(file: &AouFile, t: &crate::Thresholds) -> (Option<f64>, Option<f64>) {
-    let mut modeled: Option<f64> = None;
-    let mut measured: Option<f64> = None;
+/// Backrest stiffnesses of a case, in the file's force/length units.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct BackrestStiffness {
+    /// The largest effective secant stiffness of a seat-back contact's
+    /// combined law (peak over the configured rates, within the first
+    /// `stiffness_default_range_in`).
+    pub modeled: Option<f64>,
+    /// The same for F1 alone (the rate terms left out).
+    pub f1_only: Option<f64>,
+    /// The secant stiffness of F1's measured range (up to the table's first
+    /// slope or spacing break).
+    pub measured: Option<f64>,
+}
+
+pub fn backrest_stiffness(file: &AouFile, t: &crate::Thresholds) -> BackrestStiffness {
+    let mut out = BackrestStiffness::default();
+    let max = |a: Option<f64>, b: f64| Some(a.map_or(b, |m: f64| m.max(b)));
     for (k, _) in backrest_contacts(file, t) {
         let Some(c) = file.plane_contacts.get(k) else {
             continue;
@@ -125,21 +134,26 @@ pub fn backrest_stiffness(file: &AouFile, t: &crate::Thresholds) -> (Option<f64>
         if let Some((_, km)) =
             crate::checks::contact_stiffness::measured_secant(f1, t.slope_jump_factor)
         {
-            measured = Some(measured.map_or(km, |m: f64| m.min(km)));
+            out.measured = Some(out.measured.map_or(km, |m: f64| m.min(km)));
         }
         let law = crate::checks::contact_combined_law::law(file, &c.functions);
         let range = t.stiffness_default_range_in;
-        let k_eff = (1..=40)
-            .map(|i| range * i as f64 / 40.0)
+        let grid = (1..=40).map(|i| range * i as f64 / 40.0);
+        let f1_only = grid
+            .clone()
+            .map(|cc| f1.eval(cc.min(f1.range_end())) / cc)
+            .fold(0.0, f64::max);
+        let k_eff = grid
             .flat_map(|cc| t.rates_in_s.iter().map(move |r| (cc, *r)))
             .map(|(cc, r)| match &law {
                 Some(l) => l.force(cc, r) / cc,
                 None => f1.eval(cc.min(f1.range_end())) / cc,
             })
             .fold(0.0, f64::max);
-        modeled = Some(modeled.map_or(k_eff, |m: f64| m.max(k_eff)));
+        out.modeled = max(out.modeled, k_eff);
+        out.f1_only = max(out.f1_only, f1_only);
     }
-    (modeled, measured)
+    out
 }
 
 /// A plane-contact force ATB printed, with what is needed to recompute it.

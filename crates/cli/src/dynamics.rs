@@ -265,6 +265,9 @@ struct CaseSweep {
     measured_k_lb_in: Option<f64>,
     /// Predicted amplification of the peak shear: modeled over measured (closing-speed rod).
     predicted_amplification: Option<f64>,
+    /// F1 alone (rate terms left out), lb/in, and the amplification modeled over it.
+    f1_only_k_lb_in: Option<f64>,
+    predicted_amplification_vs_f1_only: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -309,11 +312,22 @@ pub fn sweep_cmd(
         }
         let t = atb_checks::Thresholds::default();
         let contacts = backrest_contacts(&f, &t);
-        let (modeled, mut measured) = atb_checks::case_model::backrest_stiffness(&f, &t);
+        let bs = atb_checks::case_model::backrest_stiffness(&f, &t);
+        let (modeled, mut measured, f1_only) = (bs.modeled, bs.measured, bs.f1_only);
         if let Some(mk) = measured_k {
             measured = Some(parse_stiffness(mk)?);
         }
         let amp = match (modeled, measured) {
+            (Some(a), Some(b)) if b > 0.0 => {
+                let spec = spec_of(&weights, mu, pulse, &[a, b], &dvs)?;
+                let dv_mid = dvs.get(dvs.len() / 2).copied().unwrap_or(0.0);
+                let sa = atb_dynamics::sweep::run_point(&spec, a, dv_mid).peak_shear;
+                let sb = atb_dynamics::sweep::run_point(&spec, b, dv_mid).peak_shear;
+                (sb > 0.0).then(|| sa / sb)
+            }
+            _ => None,
+        };
+        let amp_f1 = match (modeled, f1_only) {
             (Some(a), Some(b)) if b > 0.0 => {
                 let spec = spec_of(&weights, mu, pulse, &[a, b], &dvs)?;
                 let dv_mid = dvs.get(dvs.len() / 2).copied().unwrap_or(0.0);
@@ -341,6 +355,8 @@ pub fn sweep_cmd(
             modeled_k_lb_in: modeled,
             measured_k_lb_in: measured,
             predicted_amplification: amp,
+            f1_only_k_lb_in: f1_only,
+            predicted_amplification_vs_f1_only: amp_f1,
         });
     }
     let spec = spec_of(&weights, mu, pulse, &ks, &dvs)?;
@@ -420,10 +436,12 @@ pub fn sweep_cmd(
                     )?;
                 }
                 if let Some(a) = c.predicted_amplification {
-                    writeln!(
-                        out,
-                        "  predicted amplification of the lumbar shear: {a:.2}×"
-                    )?;
+                    writeln!(out, "  predicted amplification of the lumbar shear, modeled over measured: {a:.2}×")?;
+                }
+                if let (Some(k), Some(a)) =
+                    (c.f1_only_k_lb_in, c.predicted_amplification_vs_f1_only)
+                {
+                    writeln!(out, "  F1 alone (rate terms left out): {k:.0} lb/in; amplification modeled over F1 alone: {a:.2}×")?;
                 }
             }
         }

@@ -100,6 +100,16 @@ fn sweep_contract_and_sled_backrest() {
     assert!((case["weights_lb"][0].as_f64().unwrap() - 91.775).abs() < 1e-9);
     assert!((case["modeled_k_lb_in"].as_f64().unwrap() - 1760.0).abs() < 1.0);
     assert!((case["measured_k_lb_in"].as_f64().unwrap() - 150.0).abs() < 1e-9);
+    // F1 alone in the first 2 in: 2400 lb at 2 in → 1200 lb/in secant at most.
+    assert!(
+        (case["f1_only_k_lb_in"].as_f64().unwrap() - 1200.0).abs() < 1.0,
+        "{case}"
+    );
+    let amp_f1 = case["predicted_amplification_vs_f1_only"].as_f64().unwrap();
+    assert!(
+        (amp_f1 - (1760.0f64 / 1200.0).sqrt()).abs() < 0.01,
+        "{amp_f1}"
+    );
     let amp = case["predicted_amplification"].as_f64().unwrap();
     assert!(
         (amp - (1760.0f64 / 150.0).sqrt()).abs() < 0.01,

@@ -96,7 +96,8 @@ fn case_sweep(f: &AouFile, opts: &Options) -> Option<CaseSweep> {
     let t = &opts.thresholds;
     let spec = SweepSpec::paper_grid(weights.iter().map(|x| x / G).collect(), G);
     let result = sweep(&spec);
-    let (modeled, measured) = atb_checks::case_model::backrest_stiffness(f, t);
+    let bs = atb_checks::case_model::backrest_stiffness(f, t);
+    let (modeled, measured) = (bs.modeled, bs.measured);
     let predicted = match (modeled, measured) {
         (Some(a), Some(b)) if b > 0.0 => spec
             .dvs
