@@ -80,7 +80,11 @@ fn text(list: &Checklist, out: &mut dyn Write, colour: bool) -> std::io::Result<
             item.id,
             item.summary
         )?;
-        for f in item.findings.iter().filter(|f| f.status >= Status::Warn) {
+        for f in item
+            .findings
+            .iter()
+            .filter(|f| f.status >= Status::Warn && item.findings.len() > 1)
+        {
             writeln!(
                 out,
                 "        {} {}: {}",
