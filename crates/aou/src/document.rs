@@ -22,6 +22,9 @@ pub struct Companion {
     pub unit: u32,
     pub file: String,
     pub found: bool,
+    /// The file's lines as printed (for citing them), when found.
+    #[serde(skip)]
+    pub lines: Vec<String>,
 }
 
 /// Lines the reader did not understand, kept verbatim with their place.
@@ -111,8 +114,13 @@ impl AouFile {
             let found = candidates.iter().map(|n| dir.join(n)).find(|p| p.is_file());
             match found.map(|p| std::fs::read(&p)) {
                 Some(Ok(bytes)) => {
+                    let k = u16::try_from(self.companions.len()).unwrap_or(u16::MAX);
                     let (series, w) = th::read_time_histories(&bytes, &name);
-                    for s in series {
+                    for mut s in series {
+                        s.source.span = s.source.span.in_file(k);
+                        for r in s.rows.iter_mut().chain(s.pages.iter_mut()) {
+                            *r = r.in_file(k);
+                        }
                         if s.unit != unit {
                             self.warn(
                                 s.source.span,
@@ -122,12 +130,14 @@ impl AouFile {
                         self.time_histories.push(s);
                     }
                     for x in w {
-                        self.warn(x.span, format!("{name}: {}", x.message));
+                        self.warn(x.span.in_file(k), format!("{name}: {}", x.message));
                     }
+                    let lines = split_lines(&bytes).iter().map(|l| l.to_text()).collect();
                     self.companions.push(Companion {
                         unit,
                         file: name,
                         found: true,
+                        lines,
                     });
                 }
                 Some(Err(e)) => {
@@ -136,6 +146,7 @@ impl AouFile {
                         unit,
                         file: name,
                         found: false,
+                        lines: Vec::new(),
                     });
                 }
                 None => {
@@ -144,6 +155,7 @@ impl AouFile {
                         unit,
                         file: name,
                         found: false,
+                        lines: Vec::new(),
                     });
                 }
             }
@@ -159,6 +171,15 @@ impl AouFile {
             );
         }
         crate::resolve::link_series(self, first_new);
+    }
+
+    /// Where a span points, for a reader: `page 13, line 407` in the `.aou`,
+    /// or `2657_4.t31, line 61` in a companion file.
+    pub fn cite(&self, span: Span) -> String {
+        match span.file.and_then(|k| self.companions.get(usize::from(k))) {
+            Some(c) => format!("{}, line {}", c.file, span.line),
+            None => format!("page {}, line {}", span.page, span.line),
+        }
     }
 
     pub(crate) fn warn(&mut self, span: Span, message: String) {

@@ -12,15 +12,27 @@ use serde::{Deserialize, Serialize};
 /// Where something stood in the file: 1-based line number and the printed page
 /// number of the page that holds it (`Page N` at the right of the page's first
 /// line; `0` before the first page header). `column` is 1-based when given.
+/// `file` is absent for the `.aou` itself and names a companion file (index
+/// into `AouFile::companions`) for values read from a `.tNN` file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 pub struct Span {
     pub line: u32,
     pub page: u32,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub column: Option<u32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<u16>,
 }
 
 impl Span {
+    /// The same span, in companion file `k`.
+    pub fn in_file(self, k: u16) -> Span {
+        Span {
+            file: Some(k),
+            ..self
+        }
+    }
+
     /// The same span pointing at a 1-based column.
     pub fn at_column(self, column: usize) -> Span {
         Span {
@@ -56,6 +68,7 @@ impl<'a> Line<'a> {
             line: self.number,
             page: self.page,
             column: None,
+            file: None,
         }
     }
 

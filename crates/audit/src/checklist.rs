@@ -150,6 +150,10 @@ impl Item {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Checklist {
     pub file: String,
+    /// Companion files by the index a span's `file` gives (values read
+    /// from a `.tNN` file cite that file's line).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub companion_files: Vec<String>,
     pub items: Vec<Item>,
     /// The thresholds used, as a table (the report prints them).
     pub thresholds: crate::Thresholds,

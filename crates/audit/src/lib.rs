@@ -58,6 +58,7 @@ pub fn audit(file: &AouFile, opts: &Options) -> Checklist {
     let items = checks::ALL.iter().map(|check| check(&ctx)).collect();
     Checklist {
         file: opts.file_name.clone(),
+        companion_files: file.companions.iter().map(|c| c.file.clone()).collect(),
         items,
         thresholds: opts.thresholds.clone(),
     }

@@ -49,7 +49,7 @@ pub fn run(
             serde_json::to_writer_pretty(&mut *out, &list)?;
             writeln!(out)?;
         }
-        CheckFormat::Md => markdown(&list, out)?,
+        CheckFormat::Md => markdown(&list, &file, out)?,
         CheckFormat::Text => text(&list, out, std::io::stdout().is_terminal())?,
     }
     Ok(if list.count(Status::Fail) > 0 { 1 } else { 0 })
@@ -106,7 +106,11 @@ fn text(list: &Checklist, out: &mut dyn Write, colour: bool) -> std::io::Result<
 }
 
 /// Markdown: every item with its evidence and where it came from.
-pub fn markdown(list: &Checklist, out: &mut dyn Write) -> std::io::Result<()> {
+pub fn markdown(
+    list: &Checklist,
+    file: &atb_aou::AouFile,
+    out: &mut dyn Write,
+) -> std::io::Result<()> {
     writeln!(out, "# Audit checklist: {}\n", list.file)?;
     writeln!(out, "| status | check | summary |\n|---|---|---|")?;
     for i in &list.items {
@@ -136,12 +140,11 @@ pub fn markdown(list: &Checklist, out: &mut dyn Write) -> std::io::Result<()> {
             for e in &i.evidence {
                 writeln!(
                     out,
-                    "| {} | {} | {} | page {}, line {} |",
+                    "| {} | {} | {} | {} |",
                     md_cell(&e.label),
                     md_cell(&e.value.to_string()),
                     md_cell(&e.unit),
-                    e.span.page,
-                    e.span.line
+                    file.cite(e.span)
                 )?;
             }
         }

@@ -78,13 +78,18 @@ fn check_report(dir: &Path, figures: &[&str]) -> String {
         assert!(html.contains(&format!("id=\"{id}\"")), "section for {id}");
         for e in item["evidence"].as_array().unwrap() {
             let line = e["span"]["line"].as_u64().unwrap();
+            // A value from a companion .tNN file cites that file's line.
+            let anchor = match e["span"]["file"].as_u64() {
+                Some(k) => format!("src-c{k}-L{line}"),
+                None => format!("src-L{line}"),
+            };
             assert!(
-                html.contains(&format!("href=\"#src-L{line}\"")),
-                "{id}: link to line {line}"
+                html.contains(&format!("href=\"#{anchor}\"")),
+                "{id}: link to {anchor}"
             );
             assert!(
-                html.contains(&format!("id=\"src-L{line}\"")),
-                "{id}: cited line {line} reproduced"
+                html.contains(&format!("id=\"{anchor}\"")),
+                "{id}: cited line {anchor} reproduced"
             );
         }
     }
@@ -231,7 +236,17 @@ fn every_corpus_file_reports() {
         let out = d.join(rel.replace('/', "_"));
         let (code, _, err) = report(&[c.join(rel).to_str().unwrap(), "-o", out.to_str().unwrap()]);
         assert_eq!(code, 0, "{rel}: {err}");
-        check_report(&out, &figs);
+        let html = check_report(&out, &figs);
+        if rel.starts_with("2657") {
+            assert!(
+                html.contains("Cited lines of 2657_4.t31"),
+                "companion lines reproduced"
+            );
+            assert!(
+                html.contains("2657_4.t31, line 13"),
+                "a printed force cited in its own file"
+            );
+        }
     }
     let _ = std::fs::remove_dir_all(&d);
 }

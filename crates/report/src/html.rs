@@ -40,11 +40,20 @@ pub fn badge(s: Status) -> Markup {
     html! { span class={"badge " (s.as_str())} { (s.as_str().replace('_', " ")) } }
 }
 
-fn src_link(line: u32, page: u32) -> Markup {
-    html! { a href={"#src-L" (line)} { "page " (page) ", line " (line) } }
+/// The anchor of a cited line: `src-L407` in the `.aou`, `src-c0-L61` in
+/// companion file 0.
+pub fn anchor(span: atb_aou::Span) -> String {
+    match span.file {
+        Some(k) => format!("src-c{k}-L{}", span.line),
+        None => format!("src-L{}", span.line),
+    }
 }
 
-fn evidence_table(item: &Item) -> Markup {
+fn src_link(a: &Analysis, span: atb_aou::Span) -> Markup {
+    html! { a href={"#" (anchor(span))} { (a.file.cite(span)) } }
+}
+
+fn evidence_table(a: &Analysis, item: &Item) -> Markup {
     html! {
         @if !item.evidence.is_empty() {
             details open[item.evidence.len() <= 40] {
@@ -56,7 +65,7 @@ fn evidence_table(item: &Item) -> Markup {
                             td { (e.label) }
                             td class="num" { (e.value.to_string()) }
                             td { (e.unit) }
-                            td { (src_link(e.span.line, e.span.page)) }
+                            td { (src_link(a, e.span)) }
                         }
                     }
                 }
@@ -106,15 +115,15 @@ pub fn page(a: &Analysis, figures: &[Figure]) -> String {
                 section id="summary" {
                     h2 { "Case summary" }
                     table {
-                        tr { th { "program" } td { (h.program_line) " " (src_link(h.program_span.line, h.program_span.page)) } }
-                        tr { th { "run description" } td { (h.description[0]) br; (h.description[1]) " " (src_link(h.span.line, h.span.page)) } }
+                        tr { th { "program" } td { (h.program_line) " " (src_link(a, h.program_span)) } }
+                        tr { th { "run description" } td { (h.description[0]) br; (h.description[1]) " " (src_link(a, h.span)) } }
                         tr { th { "date (card A.1)" } td { (h.date) } }
-                        tr { th { "units" } td { "length " (u.length) ", force " (u.mass) ", time " (u.time) " " (src_link(h.units_span.line, h.units_span.page)) } }
+                        tr { th { "units" } td { "length " (u.length) ", force " (u.mass) ", time " (u.time) " " (src_link(a, h.units_span)) } }
                         @for b in &f.bodies {
-                            tr { th { "subject" } td { (if b.title.is_empty() { "(blank title)" } else { &b.title }) ": " (b.segment_count) " segments, " (b.joint_count) " joints, total weight " (format!("{:.1}", f.total_weight())) " " (u.mass) " " (src_link(b.span.line, b.span.page)) } }
+                            tr { th { "subject" } td { (if b.title.is_empty() { "(blank title)" } else { &b.title }) ": " (b.segment_count) " segments, " (b.joint_count) " joints, total weight " (format!("{:.1}", f.total_weight())) " " (u.mass) " " (src_link(a, b.span)) } }
                         }
                         @for v in &f.vehicles {
-                            tr { th { "vehicle" } td { (v.title) " (" (format!("{:?}", v.kind).to_lowercase()) ") " (src_link(v.span.line, v.span.page)) } }
+                            tr { th { "vehicle" } td { (v.title) " (" (format!("{:?}", v.kind).to_lowercase()) ") " (src_link(a, v.span)) } }
                         }
                         tr { th { "contacts" } td { (f.planes.len()) " planes, " (f.functions.len()) " functions, " (f.plane_contacts.len()) " plane and " (f.segment_contacts.len()) " segment contacts" } }
                         tr { th { "time histories" } td { (f.time_histories.len()) " series" @for c in f.companions.iter().filter(|c| !c.found) { ", " (c.file) " announced but not found" } } }
@@ -142,7 +151,7 @@ pub fn page(a: &Analysis, figures: &[Figure]) -> String {
                                 @for fd in &i.findings { tr { td { (badge(fd.status)) } td { (fd.subject) } td { (fd.summary) } } }
                             }
                         }
-                        (evidence_table(i))
+                        (evidence_table(a, i))
                     }
                 }
                 section class="topic" id="rod_model" {
@@ -179,13 +188,15 @@ pub fn page(a: &Analysis, figures: &[Figure]) -> String {
                     }
                 }
                 section class="appendix" id="sources" {
-                    h2 { "Cited lines of " (a.name) }
-                    p class="small" { "Each line any finding cites, with its neighbours, as it stands in the file (blanks and NUL bytes as printed). Line numbers are 1-based." }
-                    @for block in &cited {
-                        pre class="src" {
-                            @for (n, text, is_cited) in block {
-                                @if *is_cited { span class="cited" id={"src-L" (n)} { (format!("{n:>6}  ")) (text) } "\n" }
-                                @else { (format!("{n:>6}  ")) (text) "\n" }
+                    @for (title, prefix, blocks) in &cited {
+                        h2 { "Cited lines of " (title) }
+                        p class="small" { "Each line any finding cites, with its neighbours, as it stands in the file (blanks and NUL bytes as printed). Line numbers are 1-based." }
+                        @for block in blocks {
+                            pre class="src" {
+                                @for (n, text, is_cited) in block {
+                                    @if *is_cited { span class="cited" id={(prefix) (n)} { (format!("{n:>6}  ")) (text) } "\n" }
+                                    @else { (format!("{n:>6}  ")) (text) "\n" }
+                                }
                             }
                         }
                     }
@@ -219,26 +230,59 @@ pub fn thresholds(list: &atb_checks::Checklist) -> Vec<(String, String)> {
     }
 }
 
-/// Blocks of cited lines with one line of context, merged when they touch.
-pub fn cited_lines(a: &Analysis) -> Vec<Vec<(u32, String, bool)>> {
-    let mut lines: Vec<u32> = a
+type Blocks = Vec<Vec<(u32, String, bool)>>;
+
+/// For the `.aou` and every companion file with cited lines: its name, the
+/// anchor prefix and the blocks of cited lines (one line of context, merged
+/// when they touch).
+pub fn cited_lines(a: &Analysis) -> Vec<(String, String, Blocks)> {
+    let spans: Vec<atb_aou::Span> = a
         .checklist
         .items
         .iter()
-        .flat_map(|i| i.evidence.iter().map(|e| e.span.line))
+        .flat_map(|i| i.evidence.iter().map(|e| e.span))
         .chain([
-            a.file.header.span.line,
-            a.file.header.units_span.line,
-            a.file.header.program_span.line,
+            a.file.header.span,
+            a.file.header.units_span,
+            a.file.header.program_span,
         ])
-        .chain(a.file.bodies.iter().map(|b| b.span.line))
-        .chain(a.file.vehicles.iter().map(|v| v.span.line))
-        .filter(|l| *l > 0)
+        .chain(a.file.bodies.iter().map(|b| b.span))
+        .chain(a.file.vehicles.iter().map(|v| v.span))
+        .filter(|s| s.line > 0)
         .collect();
+    let mut out = Vec::new();
+    let aou: Vec<u32> = spans
+        .iter()
+        .filter(|s| s.file.is_none())
+        .map(|s| s.line)
+        .collect();
+    out.push((
+        a.name.clone(),
+        "src-L".to_string(),
+        blocks(&a.source_lines, aou),
+    ));
+    for (k, c) in a.file.companions.iter().enumerate() {
+        let lines: Vec<u32> = spans
+            .iter()
+            .filter(|s| s.file.map(usize::from) == Some(k))
+            .map(|s| s.line)
+            .collect();
+        if !lines.is_empty() {
+            out.push((
+                c.file.clone(),
+                format!("src-c{k}-L"),
+                blocks(&c.lines, lines),
+            ));
+        }
+    }
+    out
+}
+
+fn blocks(source: &[String], mut lines: Vec<u32>) -> Blocks {
     lines.sort();
     lines.dedup();
-    let mut blocks: Vec<Vec<(u32, String, bool)>> = Vec::new();
-    let n = a.source_lines.len() as u32;
+    let mut blocks: Blocks = Vec::new();
+    let n = source.len() as u32;
     let mut last_end = 0u32;
     for &l in &lines {
         let start = l.saturating_sub(1).max(1);
@@ -248,11 +292,7 @@ pub fn cited_lines(a: &Analysis) -> Vec<Vec<(u32, String, bool)>> {
         }
         if let Some(b) = blocks.last_mut() {
             for k in start.max(last_end + 1)..=end {
-                let text = a
-                    .source_lines
-                    .get((k - 1) as usize)
-                    .cloned()
-                    .unwrap_or_default();
+                let text = source.get((k - 1) as usize).cloned().unwrap_or_default();
                 b.push((k, text, lines.binary_search(&k).is_ok()));
             }
         }

@@ -104,12 +104,11 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
             for e in &i.evidence {
                 let _ = writeln!(
                     s,
-                    "| {} | {} | {} | page {}, line {} |",
+                    "| {} | {} | {} | {} |",
                     cell(&e.label),
                     cell(&e.value.to_string()),
                     cell(&e.unit),
-                    e.span.page,
-                    e.span.line
+                    a.file.cite(e.span)
                 );
             }
         }
@@ -152,12 +151,11 @@ pub fn checklist(a: &Analysis) -> String {
             for e in i.evidence.iter().take(60) {
                 let _ = writeln!(
                     s,
-                    "  | {} | {} | {} | page {}, line {} | [ ] |",
+                    "  | {} | {} | {} | {} | [ ] |",
                     cell(&e.label),
                     cell(&e.value.to_string()),
                     cell(&e.unit),
-                    e.span.page,
-                    e.span.line
+                    a.file.cite(e.span)
                 );
             }
             if i.evidence.len() > 60 {
