@@ -317,26 +317,18 @@ pub fn sweep_cmd(
         if let Some(mk) = measured_k {
             measured = Some(parse_stiffness(mk)?);
         }
-        let amp = match (modeled, measured) {
+        // Peak shear at stiffness a over that at b, at the middle Δv of the grid.
+        let spec = spec_of(&weights, mu, pulse, &[], &dvs)?;
+        let dv_mid = dvs.get(dvs.len() / 2).copied().unwrap_or(0.0);
+        let ratio = |a: Option<f64>, b: Option<f64>| match (a, b) {
             (Some(a), Some(b)) if b > 0.0 => {
-                let spec = spec_of(&weights, mu, pulse, &[a, b], &dvs)?;
-                let dv_mid = dvs.get(dvs.len() / 2).copied().unwrap_or(0.0);
-                let sa = atb_dynamics::sweep::run_point(&spec, a, dv_mid).peak_shear;
                 let sb = atb_dynamics::sweep::run_point(&spec, b, dv_mid).peak_shear;
-                (sb > 0.0).then(|| sa / sb)
+                (sb > 0.0).then(|| atb_dynamics::sweep::run_point(&spec, a, dv_mid).peak_shear / sb)
             }
             _ => None,
         };
-        let amp_f1 = match (modeled, f1_only) {
-            (Some(a), Some(b)) if b > 0.0 => {
-                let spec = spec_of(&weights, mu, pulse, &[a, b], &dvs)?;
-                let dv_mid = dvs.get(dvs.len() / 2).copied().unwrap_or(0.0);
-                let sa = atb_dynamics::sweep::run_point(&spec, a, dv_mid).peak_shear;
-                let sb = atb_dynamics::sweep::run_point(&spec, b, dv_mid).peak_shear;
-                (sb > 0.0).then(|| sa / sb)
-            }
-            _ => None,
-        };
+        let amp = ratio(modeled, measured);
+        let amp_f1 = ratio(modeled, f1_only);
         case = Some(CaseSweep {
             file: p.display().to_string(),
             weights_lb: weights,
