@@ -130,6 +130,20 @@ impl Item {
         }
     }
 
+    /// The item's summary from its findings' summaries (`; `-joined), or
+    /// `none` when it has no finding.
+    pub fn summarise(&mut self, none: &str) {
+        self.summary = if self.findings.is_empty() {
+            none.to_string()
+        } else {
+            self.findings
+                .iter()
+                .map(|f| f.summary.clone())
+                .collect::<Vec<_>>()
+                .join("; ")
+        };
+    }
+
     /// Add a finding; the item's status becomes the worst of its findings.
     pub fn add(&mut self, f: Finding) {
         self.status = if self.findings.is_empty() {

@@ -117,10 +117,7 @@ fn demo_report() {
     let d = support::tmp("atb-report-test", "demo");
     let out = d.join("demo-audit");
     let (code, stdout, err) = report(&[
-        repo()
-            .join("fixtures/rear-impact-demo.aou")
-            .to_str()
-            .unwrap(),
+        &demo(),
         "-o",
         out.to_str().unwrap(),
         "--claimed-dv",
@@ -173,26 +170,11 @@ fn demo_report() {
         "amplification figure shows modelled vs measured"
     );
     // Running again without --force refuses and leaves the report intact.
-    let (code, _, err) = report(&[
-        repo()
-            .join("fixtures/rear-impact-demo.aou")
-            .to_str()
-            .unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-    ]);
+    let (code, _, err) = report(&[&demo(), "-o", out.to_str().unwrap()]);
     assert_eq!(code, 2);
     assert!(err.contains("--force"), "{err}");
     assert!(out.join("index.html").is_file());
-    let (code, _, _) = report(&[
-        repo()
-            .join("fixtures/rear-impact-demo.aou")
-            .to_str()
-            .unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-        "--force",
-    ]);
+    let (code, _, _) = report(&[&demo(), "-o", out.to_str().unwrap(), "--force"]);
     assert_eq!(code, 0);
     let _ = std::fs::remove_dir_all(&d);
 }
@@ -359,14 +341,7 @@ fn demo_renders_in_a_browser() {
     };
     let d = support::tmp("atb-report-test", "browser");
     let out = d.join("demo-audit");
-    let (code, _, err) = report(&[
-        repo()
-            .join("fixtures/rear-impact-demo.aou")
-            .to_str()
-            .unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-    ]);
+    let (code, _, err) = report(&[&demo(), "-o", out.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     let png = d.join("demo.png");
     let status = Command::new(chromium)

@@ -280,8 +280,8 @@ fn pulse(a: &Analysis) -> Vec<Figure> {
             format!("ATB velocity ({vel_u})"),
             format!("trapezoid velocity ({vel_u})"),
         ]) + "\n";
-        for k in 0..time.len() {
-            csv += &csv_row(&[time[k], acc[k], vel[k], integ[k]]);
+        for (((t, a), v), i) in time.iter().zip(&acc).zip(&vel).zip(&integ) {
+            csv += &csv_row(&[*t, *a, *v, *i]);
             csv.push('\n');
         }
         out.push(Figure {
@@ -740,13 +740,14 @@ fn time_history_figures(a: &Analysis) -> Vec<Figure> {
             format!("band low ({force})"),
             format!("band high ({force})"),
         ]) + "\n";
-        for k in 0..tm.len() {
+        let g = |v: &[f64], k: usize| v.get(k).copied().unwrap_or(f64::NAN);
+        for (k, t) in tm.iter().enumerate() {
             csv2 += &csv_row(&[
-                tm[k],
-                r.printed[k],
-                r.result.reconstructed[k],
-                r.result.lower[k],
-                r.result.upper[k],
+                *t,
+                g(&r.printed, k),
+                g(&r.result.reconstructed, k),
+                g(&r.result.lower, k),
+                g(&r.result.upper, k),
             ]);
             csv2.push('\n');
         }

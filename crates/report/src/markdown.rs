@@ -13,6 +13,19 @@ fn cell(s: &str) -> String {
     s.replace('|', "\\|").replace('\n', " ")
 }
 
+/// A figure in Markdown: the SVG, its title and caption, where its data are.
+fn md_figure(s: &mut String, fig: &Figure) {
+    let _ = writeln!(
+        s,
+        "![{}](figures/{}.svg)\n\n*{}.* {} (data: `data/{}.csv`)\n",
+        cell(&fig.title),
+        fig.id,
+        cell(&fig.title),
+        cell(&fig.caption),
+        fig.id
+    );
+}
+
 pub fn report(a: &Analysis, figures: &[Figure]) -> String {
     let f = &a.file;
     let h = &f.header;
@@ -86,15 +99,7 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
             cell(&i.rationale)
         );
         for fig in figures.iter().filter(|fg| fg.section == i.id) {
-            let _ = writeln!(
-                s,
-                "![{}](figures/{}.svg)\n\n*{}.* {} (data: `data/{}.csv`)\n",
-                cell(&fig.title),
-                fig.id,
-                cell(&fig.title),
-                cell(&fig.caption),
-                fig.id
-            );
+            md_figure(&mut s, fig);
         }
         if !i.evidence.is_empty() {
             let _ = writeln!(
@@ -115,15 +120,7 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
     }
     let _ = writeln!(s, "\n## The rigid-rod model\n");
     for fig in figures.iter().filter(|fg| fg.section == "rod_model") {
-        let _ = writeln!(
-            s,
-            "![{}](figures/{}.svg)\n\n*{}.* {} (data: `data/{}.csv`)\n",
-            cell(&fig.title),
-            fig.id,
-            cell(&fig.title),
-            cell(&fig.caption),
-            fig.id
-        );
+        md_figure(&mut s, fig);
     }
     s
 }

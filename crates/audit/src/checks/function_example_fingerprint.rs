@@ -84,15 +84,7 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             evidence: ev,
         });
     }
-    item.summary = if item.findings.is_empty() {
-        "no function matches the example library".into()
-    } else {
-        item.findings
-            .iter()
-            .map(|f| f.summary.clone())
-            .collect::<Vec<_>>()
-            .join("; ")
-    };
+    item.summarise("no function matches the example library");
     if item.findings.is_empty() {
         item.status = Status::Pass;
     }

@@ -114,14 +114,6 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             evidence: ev,
         });
     }
-    item.summary = if item.findings.is_empty() {
-        "no function is used as a rate factor (F3/F4)".into()
-    } else {
-        item.findings
-            .iter()
-            .map(|f| f.summary.clone())
-            .collect::<Vec<_>>()
-            .join("; ")
-    };
+    item.summarise("no function is used as a rate factor (F3/F4)");
     item
 }

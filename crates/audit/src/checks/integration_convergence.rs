@@ -32,7 +32,9 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         ));
         return item;
     }
-    let (first, last) = (&cf[0], &cf[cf.len() - 1]);
+    let (Some(first), Some(last)) = (cf.first(), cf.last()) else {
+        return item;
+    };
     let mut per_seg: Vec<(String, usize)> = Vec::new();
     for c in cf {
         match per_seg.iter_mut().find(|(s, _)| *s == c.segment) {

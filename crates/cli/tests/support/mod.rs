@@ -9,6 +9,14 @@ pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
+/// The demo case, as a string argument.
+pub fn demo() -> String {
+    repo()
+        .join("fixtures/rear-impact-demo.aou")
+        .display()
+        .to_string()
+}
+
 /// `../shared/atb/corpus` (or `$ATB_CORPUS`); `None`, with a notice, when absent.
 pub fn corpus() -> Option<PathBuf> {
     let dir = std::env::var_os("ATB_CORPUS")
