@@ -4,12 +4,17 @@
 use serde::{Deserialize, Serialize};
 
 use crate::cards::a::{self, Header};
-use crate::cards::b::{self, Body, ConvergenceInput, Joint, JointSpring, JointViscous, Segment};
+use crate::blocks::{self, BlockKind, NamedBlock};
+use crate::cards::b::{
+    self, ConvergenceInput, Joint, JointSpring, JointViscous, Segment, SlipJointUnlock, SubjectCard,
+};
 use crate::cards::c::{self, Vehicle, VehiclePath};
-use crate::cards::d::{self, AdditionalEllipsoid, ContactCounts, Plane, SpringDamper, Symmetry};
+use crate::cards::d::{
+    self, AdditionalEllipsoid, AppliedForce, ContactCounts, Plane, SpringDamper, Symmetry,
+};
 use crate::cards::e::{self, ForceFunction};
 use crate::cards::f::{self, Harness, PlaneContact, SegmentContact};
-use crate::cards::g::{self, InitialConditions, TimeHistoryRequest};
+use crate::cards::g::{self, HarnessPlay, InitialConditions, TimeHistoryRequest};
 use crate::cursor::{Cursor, Warning};
 use crate::error::{ReadError, Result};
 use crate::run::{self, ConvergenceFailure, CpuTime, InjuryResults, RunFiles, Snapshot};
@@ -51,7 +56,11 @@ pub struct Diagnostics {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AouFile {
     pub header: Header,
-    pub bodies: Vec<Body>,
+    /// Card B.1: title and counts.
+    pub subject: Option<SubjectCard>,
+    /// The articulated bodies the B.3 joints divide the segments into, the
+    /// human subject among them (FORMAT.md §1.2 addition).
+    pub bodies: atb_model::Bodies,
     pub segments: Vec<Segment>,
     pub joints: Vec<Joint>,
     pub joint_springs: Vec<JointSpring>,
@@ -59,6 +68,14 @@ pub struct AouFile {
     pub convergence_inputs: Vec<ConvergenceInput>,
     pub vehicles: Vec<Vehicle>,
     pub vehicle_paths: Vec<VehiclePath>,
+    /// Segment numbers of the vehicles and of the ground (NVEH, NGRND).
+    pub vehicle_segments: atb_model::VehicleSegments,
+    /// Slip-joint unlock conditions (echo table read as rows).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub slip_joints: Vec<SlipJointUnlock>,
+    /// Applied force/torque functions (D.9, echo rows).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub applied_forces: Vec<AppliedForce>,
     pub contact_counts: Option<ContactCounts>,
     pub planes: Vec<Plane>,
     pub ellipsoids: Vec<AdditionalEllipsoid>,
@@ -74,6 +91,13 @@ pub struct AouFile {
     pub snapshots: Vec<Snapshot>,
     pub injury: Vec<InjuryResults>,
     pub cpu: Option<CpuTime>,
+    /// HBPLAY harness-belt diagnostics printed during the run.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub run_harness_play: Vec<HarnessPlay>,
+    /// Sections kept as rows: known by title but not read field by field, or
+    /// unfamiliar (see [`crate::blocks`]).
+    #[serde(default)]
+    pub blocks: Vec<NamedBlock>,
     /// Time-history pages printed inside the `.aou` (`Page: NN.pp`), as read;
     /// their rows are in `time_histories`.
     #[serde(skip)]
@@ -205,11 +229,17 @@ impl AouFile {
         self.joints.iter().find(|j| j.index == index)
     }
 
-    /// Name of segment `index`: a body segment's symbol, or `VEH` style names
-    /// of vehicle segments (index > NSEG) when a MAIN3D print names them.
+    /// Name of segment `index`: a body segment's symbol, `VEH`, `VEH1`… for
+    /// vehicle segments, `GRND` for the ground.
     pub fn segment_name(&self, index: i64) -> Option<String> {
         if let Some(s) = self.segment(index) {
             return Some(s.symbol.clone());
+        }
+        if let Some(v) = self.vehicle_segments.vehicle_at(index) {
+            return Some(v.name.clone());
+        }
+        if index == self.vehicle_segments.ground {
+            return Some("GRND".into());
         }
         self.snapshots
             .iter()
@@ -219,9 +249,25 @@ impl AouFile {
             .map(|r| r.symbol.clone())
     }
 
-    /// The sum of all segment weights, in force units.
+    /// The sum of all printed segment weights, in force units (every body:
+    /// see [`AouFile::bodies`] for the subject's own weight).
     pub fn total_weight(&self) -> f64 {
-        self.segments.iter().map(|s| s.weight).sum()
+        self.segments
+            .iter()
+            .map(|s| s.weight)
+            .filter(|w| w.is_finite())
+            .sum()
+    }
+
+    /// Every segment, vehicle and the ground placed at t = 0.
+    pub fn initial_frames(&self) -> atb_model::frames::InitialFrames {
+        atb_model::frames::initial_frames(
+            &self.segments,
+            &self.joints,
+            &self.vehicles,
+            &self.vehicle_segments,
+            &self.initial_conditions,
+        )
     }
 }
 
@@ -283,7 +329,7 @@ fn read_impl(input: &[u8], max: u64, name: &str) -> Result<AouFile> {
         let claimed = dispatch(&mut cur, &l, &mut doc, &mut in_echo)?;
         if claimed && cur.pos > before {
             let echo = in_echo_of(&pending, doc.echo_end_line);
-            flush(&mut pending, &mut doc.unparsed, echo);
+            flush(&mut pending, &mut doc, echo);
             continue;
         }
         // Not understood: keep it.
@@ -291,7 +337,7 @@ fn read_impl(input: &[u8], max: u64, name: &str) -> Result<AouFile> {
         cur.pos = before + 1;
     }
     let echo = in_echo_of(&pending, doc.echo_end_line);
-    flush(&mut pending, &mut doc.unparsed, echo);
+    flush(&mut pending, &mut doc, echo);
     let _ = in_echo;
     let mut warnings = cur.warnings;
     let (series, w) = th::build_series(&doc.table_pages, name);
@@ -309,19 +355,80 @@ fn in_echo_of(pending: &[Line<'_>], echo_end: u32) -> bool {
         .is_some_and(|l| echo_end == 0 || l.number < echo_end)
 }
 
-fn flush(pending: &mut Vec<Line<'_>>, out: &mut Vec<UnparsedBlock>, echo: bool) {
-    if let Some(first) = pending.first() {
-        out.push(UnparsedBlock {
-            span: first.span(),
-            region: if echo {
-                "input echo".into()
-            } else {
-                "run output".into()
-            },
-            lines: pending.iter().map(|l| l.to_text()).collect(),
-        });
+/// Keep lines no parser claimed: each titled section among them becomes a
+/// [`NamedBlock`] (split where a new title starts a section), anything
+/// before the first title an [`UnparsedBlock`].
+fn flush(pending: &mut Vec<Line<'_>>, doc: &mut Builder, echo: bool) {
+    let region = if echo { "input echo" } else { "run output" };
+    let starts_section = |l: &Line<'_>| {
+        (l.starts_page() || l.bytes.first() == Some(&b'0') || (!echo && blocks::is_run_message(l)))
+            && blocks::title_of(l).is_some()
+    };
+    let mut chunks: Vec<Vec<Line<'_>>> = Vec::new();
+    for l in pending.drain(..) {
+        match chunks.last_mut() {
+            Some(c) if !starts_section(&l) => c.push(l),
+            _ => chunks.push(vec![l]),
+        }
     }
-    pending.clear();
+    for c in chunks {
+        match blocks::block_of(&c, region) {
+            Some(b) => {
+                typed_rows(&b, doc);
+                doc.blocks.push(b);
+            }
+            None => {
+                if let Some(first) = c.first() {
+                    doc.unparsed.push(UnparsedBlock {
+                        span: first.span(),
+                        region: region.into(),
+                        lines: c.iter().map(|l| l.to_text()).collect(),
+                    });
+                }
+            }
+        }
+    }
+}
+
+/// Rows of a block whose kind has a model type: slip-joint unlock
+/// conditions (`J SYM values…`) and applied forces (segment, function, …).
+fn typed_rows(b: &NamedBlock, doc: &mut Builder) {
+    for r in b.rows.iter().skip(1) {
+        let bytes = r.text.as_bytes();
+        match b.kind {
+            BlockKind::SlipJointUnlock => {
+                let index = crate::fortran::field_int(bytes.get(..3).unwrap_or(&[]));
+                let values = crate::fortran::numbers(bytes.get(8..).unwrap_or(&[]));
+                if let (Ok(joint), Ok(values)) = (index, values) {
+                    if !values.is_empty() {
+                        doc.bcards.slip_joints.push(SlipJointUnlock {
+                            joint,
+                            symbol: crate::text::decode(crate::text::trim(
+                                bytes.get(3..8).unwrap_or(&[]),
+                            )),
+                            values,
+                            span: r.span,
+                        });
+                    }
+                }
+            }
+            BlockKind::AppliedForces => {
+                let v = &r.numbers;
+                let int = |x: f64| x.fract() == 0.0 && x > 0.0;
+                if let [seg, func, _, ..] = v.as_slice() {
+                    if int(*seg) && int(*func) && v.len() >= 5 {
+                        doc.applied_forces.push(AppliedForce {
+                            segment: *seg as i64,
+                            function: *func as i64,
+                            values: v.clone(),
+                            span: r.span,
+                        });
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
 }
 
 /// Text files hold printable bytes, line ends, tabs, form feeds and the
@@ -359,14 +466,26 @@ struct Builder {
     table_pages: Vec<TablePage>,
     convergence: Vec<ConvergenceFailure>,
     unparsed: Vec<UnparsedBlock>,
+    blocks: Vec<NamedBlock>,
+    applied_forces: Vec<AppliedForce>,
+    run_harness_play: Vec<HarnessPlay>,
     echo_end_line: u32,
 }
 
 impl Builder {
     fn finish(self, header: Header, warnings: Vec<Warning>) -> AouFile {
+        let bodies = atb_model::bodies::articulate(
+            &header,
+            &self.bcards.segments,
+            &self.bcards.joints,
+            &self.vehicles,
+        );
+        let vehicle_segments =
+            atb_model::c::vehicle_segments(&self.bcards.segments, &self.vehicles);
         AouFile {
             header,
-            bodies: self.bcards.bodies,
+            subject: self.bcards.subject,
+            bodies,
             segments: self.bcards.segments,
             joints: self.bcards.joints,
             joint_springs: self.bcards.joint_springs,
@@ -374,6 +493,9 @@ impl Builder {
             convergence_inputs: self.bcards.convergence_inputs,
             vehicles: self.vehicles,
             vehicle_paths: self.vehicle_paths,
+            vehicle_segments,
+            slip_joints: self.bcards.slip_joints,
+            applied_forces: self.applied_forces,
             contact_counts: self.contact_counts,
             planes: self.planes,
             ellipsoids: self.ellipsoids,
@@ -389,6 +511,8 @@ impl Builder {
             snapshots: self.snapshots,
             injury: self.injury,
             cpu: self.cpu,
+            run_harness_play: self.run_harness_play,
+            blocks: self.blocks,
             table_pages: self.table_pages,
             time_histories: Vec::new(),
             companions: Vec::new(),
@@ -457,6 +581,8 @@ fn dispatch(
         doc.snapshots.extend(run::parse_snapshot(cur));
     } else if run::is_injury(l) || run::is_postprocessor_controls(l) {
         doc.injury.extend(run::parse_injury(cur));
+    } else if g::is_hbplay(l) {
+        doc.run_harness_play.extend(g::parse_hbplay(cur));
     } else if run::is_cpu(l) {
         doc.cpu = run::parse_cpu(cur);
     } else if th::is_table_page(l) {

@@ -29,6 +29,7 @@
 //! # Ok::<(), atb_aou::ReadError>(())
 //! ```
 
+pub mod blocks;
 pub mod cards;
 mod cursor;
 pub mod document;
@@ -40,7 +41,9 @@ pub mod text;
 pub mod th;
 
 pub use cards::a::{Header, Units};
-pub use cards::b::{Body, Joint, Segment};
+pub use atb_model::{bodies, frames, ArticulatedBody, Bodies, BodyKind, NotPrinted, VehicleSegments};
+pub use blocks::{BlockKind, BlockRow, NamedBlock};
+pub use cards::b::{Joint, Segment, SubjectCard};
 pub use cards::c::{PulseRow, Vehicle, VehicleKind};
 pub use cards::d::Plane;
 pub use cards::e::{ForceFunction, FunctionKind, FunctionPart};
@@ -52,7 +55,7 @@ pub use document::{
 };
 pub use error::ReadError;
 pub use text::Span;
-pub use th::{read_time_histories, Column, SeriesItem, SeriesKind, TimeSeries};
+pub use th::{read_time_histories, Column, Request, SeriesItem, SeriesKind, TimeSeries};
 
 /// Read a file from disk (see [`read`]) with the companion `.tNN` files
 /// its run-files section announces, when they are beside it.

@@ -11,7 +11,7 @@ pub(crate) fn resolve(file: &mut AouFile) {
     let mut w: Vec<Warning> = Vec::new();
     let mut warn = |span: Span, message: String| w.push(Warning { message, span });
 
-    if let Some(b) = file.bodies.first() {
+    if let Some(b) = &file.subject {
         if b.segment_count != file.segments.len() as i64 {
             warn(
                 b.span,
@@ -78,8 +78,10 @@ pub(crate) fn resolve(file: &mut AouFile) {
         }
     }
     let nseg = file.segments.len() as i64;
-    let nveh = file.vehicles.len().max(1) as i64;
-    let seg_ok = |s: i64| s >= 1 && s <= nseg + nveh;
+    let vsegs = file.vehicle_segments.clone();
+    let ground = vsegs.ground;
+    let seg_ok =
+        |s: i64| (s >= 1 && s <= nseg) || vsegs.vehicle_at(s).is_some() || s == ground;
     let mut odd_segments: std::collections::BTreeMap<i64, (Span, usize)> =
         std::collections::BTreeMap::new();
     let fn_ok = |n: i64| n == 0 || file.functions.iter().any(|f| f.number == n.abs());
@@ -139,18 +141,51 @@ pub(crate) fn resolve(file: &mut AouFile) {
         warn(
             span,
             format!(
-                "{n} contact card(s) name segment {s}, which is neither a body segment (1..={nseg}) nor one of the \
-                 {nveh} vehicle segment(s) after them; ATB's meaning of it is not established (first use here)"
+                "{n} contact card(s) name segment {s}, which is neither a body segment (1..={nseg}), a vehicle \
+                 segment ({}) nor the ground ({ground}) (first use here)",
+                if vsegs.vehicles.is_empty() {
+                    "none".to_string()
+                } else {
+                    vsegs
+                        .vehicles
+                        .iter()
+                        .map(|v| format!("{} {}", v.segment, v.name))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                }
             ),
         );
     }
     for j in &file.joints {
-        if j.parent < 0 || j.parent > nseg || j.child > nseg {
+        if j.parent.abs() > nseg || j.child > nseg || j.parent.abs() >= j.child {
             warn(
                 j.span,
                 format!(
-                    "joint {} joins segments {} and {}, outside 0..={nseg}",
+                    "joint {} joins segments {} and {}: ATB requires 0 ≤ |JNT| < J + 1 ≤ {nseg}",
                     j.index, j.parent, j.child
+                ),
+            );
+        }
+    }
+    // The printed paths name every vehicle segment: they must be ours.
+    for p in &file.vehicle_paths {
+        if vsegs.vehicle_at(p.vehicle_segment).is_none() {
+            warn(
+                p.span,
+                format!(
+                    "Vehicle Paths to Ground lists vehicle segment {}, which the C cards do not number so",
+                    p.vehicle_segment
+                ),
+            );
+        }
+    }
+    for s in &file.segments {
+        for np in &s.not_printed {
+            warn(
+                np.span,
+                format!(
+                    "segment {} {}: {} printed as {} (too wide for its field); the value is unknown from the echo",
+                    s.index, s.symbol, np.field, np.printed
                 ),
             );
         }
@@ -197,7 +232,48 @@ pub(crate) fn link_series(file: &mut AouFile, from: usize) {
     let contacts = file.plane_contacts.clone();
     let joints = file.joints.clone();
     let segments = file.segments.clone();
+    let requests = file.time_history_requests.clone();
+    let spring_dampers: Vec<Span> = file.spring_dampers.iter().map(|d| d.span).collect();
+    let segment_contacts: Vec<Span> = file
+        .segment_contacts
+        .iter()
+        .filter(|c| c.output == 1)
+        .map(|c| c.span)
+        .collect();
+    let harness = file.harness.as_ref().map(|h| h.span);
     for s in file.time_histories.iter_mut().skip(from) {
+        use crate::th::{Request, SeriesKind as K};
+        let h_card = match s.kind {
+            K::PointAcceleration => Some("H.1"),
+            K::PointVelocity => Some("H.2"),
+            K::PointDisplacement => Some("H.3"),
+            K::AngularAcceleration => Some("H.4"),
+            K::AngularVelocity => Some("H.5"),
+            K::AngularDisplacement => Some("H.6"),
+            K::JointParameters => Some("H.7"),
+            K::JointForce => Some("H.9"),
+            K::BodyProperties | K::BodyInertia => Some("H.10"),
+            _ => None,
+        };
+        s.requested_by = match s.kind {
+            K::SpringDamper => spring_dampers
+                .iter()
+                .map(|span| Request { card: "D.8".into(), span: *span })
+                .collect(),
+            K::SegmentContact => segment_contacts
+                .iter()
+                .map(|span| Request { card: "F.3".into(), span: *span })
+                .collect(),
+            K::HarnessBelt => harness
+                .iter()
+                .map(|span| Request { card: "F.8".into(), span: *span })
+                .collect(),
+            _ => requests
+                .iter()
+                .filter(|r| Some(r.card.as_str()) == h_card && r.count > 0)
+                .map(|r| Request { card: r.card.clone(), span: r.span })
+                .collect(),
+        };
         for item in &mut s.items {
             match item {
                 SeriesItem::PlaneContact {
@@ -216,6 +292,14 @@ pub(crate) fn link_series(file: &mut AouFile, from: usize) {
                     });
                     if contacts.is_empty() {
                         continue;
+                    }
+                    if let Some(c) = contact.and_then(|k| contacts.get(k)) {
+                        if !s.requested_by.iter().any(|r| r.span == c.span) {
+                            s.requested_by.push(crate::th::Request {
+                                card: "F.1".into(),
+                                span: c.span,
+                            });
+                        }
                     }
                     match contact {
                         None => w.push(Warning {

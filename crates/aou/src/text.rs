@@ -7,50 +7,8 @@
 //! are counted in bytes, and a name with a Latin-1 or UTF-8 byte must not shift
 //! the numbers printed after it.
 
-use serde::{Deserialize, Serialize};
 
-/// Where something stood in the file: 1-based line number and the printed page
-/// number of the page that holds it (`Page N` at the right of the page's first
-/// line; `0` before the first page header). `column` is 1-based when given.
-/// `file` is absent for the `.aou` itself and names a companion file (index
-/// into `AouFile::companions`) for values read from a `.tNN` file.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-pub struct Span {
-    pub line: u32,
-    pub page: u32,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub column: Option<u32>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub file: Option<u16>,
-}
-
-impl Span {
-    /// The same span, in companion file `k`.
-    pub fn in_file(self, k: u16) -> Span {
-        Span {
-            file: Some(k),
-            ..self
-        }
-    }
-
-    /// The same span pointing at a 1-based column.
-    pub fn at_column(self, column: usize) -> Span {
-        Span {
-            column: Some(u32::try_from(column).unwrap_or(u32::MAX)),
-            ..self
-        }
-    }
-}
-
-impl std::fmt::Display for Span {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "page {}, line {}", self.page, self.line)?;
-        if let Some(c) = self.column {
-            write!(f, ", column {c}")?;
-        }
-        Ok(())
-    }
-}
+pub use atb_model::Span;
 
 /// One printed line, without its line end (`\n` or `\r\n`).
 #[derive(Debug, Clone, Copy)]

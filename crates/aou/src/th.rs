@@ -156,6 +156,19 @@ pub struct TimeSeries {
     pub rows: Vec<Span>,
     /// Spans of the pages the series was read from.
     pub pages: Vec<Span>,
+    /// The input card(s) that asked for this table (`H.1` … `H.10`, the F.1
+    /// cards with NOUT = 1, the D.8 spring-dampers, F.8): linked after
+    /// reading. Empty when no card of the echo asks for it.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub requested_by: Vec<Request>,
+}
+
+/// An input card that asked for a time history.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Request {
+    /// `H.1`, `F.1`, `D.8`, …
+    pub card: String,
+    pub span: Span,
 }
 
 impl TimeSeries {
@@ -479,6 +492,7 @@ fn start_series(page: &TablePage, body: &Body<'_>, file: &str) -> (TimeSeries, L
         values: Vec::new(),
         rows: Vec::new(),
         pages: vec![page.span],
+        requested_by: Vec::new(),
     };
     let units_line = column_unit_line(&body.heading).unwrap_or("");
     let units = paren_units(units_line);

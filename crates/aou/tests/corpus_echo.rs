@@ -5,7 +5,7 @@
 mod support;
 
 use atb_aou::{FunctionKind, FunctionPart, VehicleKind};
-use support::{corpus_file, AOU_FILES};
+use support::{aou_files, corpus_file};
 
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * b.abs().max(1.0)
@@ -204,7 +204,7 @@ fn case_2657_echo() {
     assert_eq!(f.header.units.length, "IN.");
     assert_eq!(f.header.nsteps, 500);
     assert_eq!(f.segments.len(), 15);
-    assert_eq!(f.bodies[0].title, "");
+    assert_eq!(f.subject.as_ref().unwrap().title, "");
     assert_eq!(f.planes.len(), 3);
     assert_eq!(f.plane(2).unwrap().name, "Floor_2");
     assert_eq!(f.functions.len(), 10);
@@ -305,22 +305,23 @@ fn case_2496_echo() {
     assert!(f.unparsed.is_empty(), "{:#?}", f.unparsed);
 }
 
-/// For every corpus file: nothing unparsed in the input echo, and the counts
-/// the echo states (B.1, D.1) equal what was read.
+/// For every corpus file (the folder walked, the restart run included):
+/// nothing unparsed anywhere, no section left as uninterpreted rows, and the
+/// counts the echo states (B.1, D.1) equal what was read.
 #[test]
 fn every_file_echo_complete_and_counts_agree() {
-    for rel in AOU_FILES {
+    let files = aou_files();
+    if support::corpus().is_some() {
+        assert!(files.len() >= 5, "walked only {files:?}");
+    }
+    for rel in &files {
         let Some(bytes) = corpus_file(rel) else {
             return;
         };
         let f = atb_aou::read(&bytes).unwrap_or_else(|e| panic!("{rel}: {e}"));
-        let echo: Vec<_> = f
-            .unparsed
-            .iter()
-            .filter(|u| u.region == "input echo")
-            .collect();
-        assert!(echo.is_empty(), "{rel}: {echo:#?}");
-        let b1 = &f.bodies[0];
+        assert!(f.unparsed.is_empty(), "{rel}: {:#?}", f.unparsed);
+        assert!(f.blocks.is_empty(), "{rel}: {:#?}", f.blocks);
+        let b1 = f.subject.as_ref().unwrap();
         assert_eq!(b1.segment_count, f.segments.len() as i64, "{rel}");
         assert_eq!(b1.joint_count, f.joints.len() as i64, "{rel}");
         let d1 = f.contact_counts.as_ref().unwrap();
@@ -362,7 +363,10 @@ fn json_contract_keys() {
     let v = serde_json::to_value(&f).unwrap();
     for k in [
         "header",
+        "subject",
         "bodies",
+        "vehicle_segments",
+        "blocks",
         "segments",
         "joints",
         "vehicles",

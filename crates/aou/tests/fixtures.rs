@@ -23,7 +23,7 @@ fn minimal_every_card_group() {
     assert_eq!(f.header.nprt(1), Some(1));
     assert_eq!(f.header.nprt(36), Some(1));
     // Cards B
-    assert_eq!(f.bodies[0].title, "SYNTHETIC SUBJECT");
+    assert_eq!(f.subject.as_ref().unwrap().title, "SYNTHETIC SUBJECT");
     assert_eq!(f.segments.len(), 3);
     assert_eq!(f.segments[1].symbol, "CT");
     assert_eq!(f.segments[1].weight, 12.25);

@@ -88,7 +88,20 @@ fn t31_read_on_its_own() {
 fn t31_found_through_the_aou() {
     let Some(dir) = corpus() else { return };
     let f = atb_aou::read_path(dir.join("2657/2657_4.aou")).unwrap();
-    assert_eq!(f.time_histories.len(), 1);
+    // The full companion set is beside the .aou: every announced unit read.
+    let units: Vec<u32> = f.time_histories.iter().map(|s| s.unit).collect();
+    assert_eq!(units, (21..=32).collect::<Vec<_>>());
+    assert_eq!(f.companions.len(), 12);
+    assert!(f.companions.iter().all(|c| c.found), "{:?}", f.companions);
+    assert!(
+        !f.diagnostics.warnings.iter().any(|w| w.contains("not found")),
+        "{:#?}",
+        f.diagnostics.warnings
+    );
+    for s in &f.time_histories {
+        assert_eq!(s.time_ms.len(), 501, "unit {}", s.unit);
+        assert_eq!(s.source.file, format!("2657_4.t{}", s.unit));
+    }
     let s = f.series(31).unwrap();
     check_2657_t31(s);
     // Linked to the F.1 cards that asked for the output (NOUT = 1).
@@ -99,27 +112,53 @@ fn t31_found_through_the_aou() {
             } => {
                 let c = &f.plane_contacts[*k];
                 assert_eq!((c.plane, c.contact_segment, c.output), (plane, seg, 1));
+                assert!(s.requested_by.iter().any(|r| r.card == "F.1" && r.span == c.span));
             }
             other => panic!("{other:?}"),
         }
     }
-    // The other announced files are not in the corpus: one warning lists them.
-    let missing: Vec<_> = f
-        .diagnostics
-        .warnings
-        .iter()
-        .filter(|w| w.contains("not found beside the .aou"))
-        .collect();
-    assert_eq!(missing.len(), 1, "{:#?}", f.diagnostics.warnings);
-    for u in [21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 32] {
-        assert!(
-            missing[0].contains(&format!("2657_4.t{u}")),
-            "{}",
-            missing[0]
-        );
+    // Every unit names the card that asked for it: H.1–H.6 for 21–26, the
+    // H.9 card for the four joint-force units (P, W, NP, HP on 27–30), the
+    // D.8 spring-damper for 32.
+    let card_of = |u: u32| {
+        let s = f.series(u).unwrap();
+        assert!(!s.requested_by.is_empty(), "unit {u} has no requesting card");
+        s.requested_by[0].card.clone()
+    };
+    for (u, card) in [
+        (21, "H.1"),
+        (22, "H.2"),
+        (23, "H.3"),
+        (24, "H.4"),
+        (25, "H.5"),
+        (26, "H.6"),
+        (27, "H.9"),
+        (28, "H.9"),
+        (29, "H.9"),
+        (30, "H.9"),
+        (31, "F.1"),
+        (32, "D.8"),
+    ] {
+        assert_eq!(card_of(u), card, "unit {u}");
     }
-    assert!(!missing[0].contains("2657_4.t31"));
-    assert_eq!(f.companions.iter().filter(|c| c.found).count(), 1);
+    let h1 = f.series(21).unwrap();
+    let req = f
+        .time_history_requests
+        .iter()
+        .find(|r| r.card == "H.1")
+        .unwrap();
+    assert_eq!(h1.requested_by[0].span, req.span);
+    assert_eq!(req.items, vec![1, 5]);
+    // H.9 units link to their joints in order.
+    for (u, j) in [(27, 1), (28, 2), (29, 3), (30, 4)] {
+        match &f.series(u).unwrap().items[0] {
+            SeriesItem::JointForce { joint, .. } => assert_eq!(*joint, Some(j), "unit {u}"),
+            other => panic!("{other:?}"),
+        }
+    }
+    // A value from a companion cites that file's line.
+    let p = f.series(27).unwrap();
+    assert_eq!(f.cite(p.rows[0]), format!("2657_4.t27, line {}", p.rows[0].line));
 }
 
 #[test]

@@ -7,6 +7,10 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Thresholds {
+    /// The subject's weight and stature against the description: pass
+    /// within these fractions, warn beyond.
+    pub subject_weight_tolerance: f64,
+    pub subject_height_tolerance: f64,
     /// Claimed Δv: warn beyond this fraction of the claim, fail beyond `claimed_dv_fail`.
     pub claimed_dv_warn: f64,
     pub claimed_dv_fail: f64,
@@ -43,6 +47,8 @@ pub struct Thresholds {
 impl Default for Thresholds {
     fn default() -> Self {
         Thresholds {
+            subject_weight_tolerance: 0.02,
+            subject_height_tolerance: 0.02,
             claimed_dv_warn: 0.10,
             claimed_dv_fail: 0.25,
             stiffness_warn_lb_in: 300.0,

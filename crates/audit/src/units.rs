@@ -3,52 +3,7 @@
 
 use atb_aou::Units;
 
-/// Metres per unit of length, as ATB prints the unit (`IN.`, `FT.`, `M.`, `CM.`, `MM.`).
-pub fn length_m(unit: &str) -> Option<f64> {
-    match unit
-        .trim()
-        .trim_end_matches('.')
-        .to_ascii_uppercase()
-        .as_str()
-    {
-        "IN" | "INCH" | "INCHES" => Some(0.0254),
-        "FT" | "FEET" => Some(0.3048),
-        "M" | "METER" | "METERS" => Some(1.0),
-        "CM" => Some(0.01),
-        "MM" => Some(0.001),
-        _ => None,
-    }
-}
-
-/// Seconds per unit of time (`SEC.`, `MSEC.`).
-pub fn time_s(unit: &str) -> Option<f64> {
-    match unit
-        .trim()
-        .trim_end_matches('.')
-        .to_ascii_uppercase()
-        .as_str()
-    {
-        "SEC" | "S" => Some(1.0),
-        "MSEC" | "MS" => Some(0.001),
-        _ => None,
-    }
-}
-
-/// Newtons per unit of force (ATB's UNITM is the force unit: `LB.`, `N.`).
-pub fn force_n(unit: &str) -> Option<f64> {
-    match unit
-        .trim()
-        .trim_end_matches('.')
-        .to_ascii_uppercase()
-        .as_str()
-    {
-        "LB" | "LBS" | "LBF" => Some(4.448_221_615_260_5),
-        "N" => Some(1.0),
-        "KN" => Some(1000.0),
-        "KG" | "KGF" => Some(9.806_65),
-        _ => None,
-    }
-}
+pub use atb_model::a::{force_n, length_m, time_s};
 
 /// Factors from the file's units to lb/in (stiffness) and in/s (rate).
 #[derive(Debug, Clone, Copy)]

@@ -34,7 +34,7 @@ fn unedited_minimal() {
         l.item("subject.summary")
             .unwrap()
             .summary
-            .contains("92.8 LB."),
+            .contains("1 body, none the standard 15-segment human: object of 3 segments (LT, CT, UT) 92.75 LB."),
         "{}",
         l.item("subject.summary").unwrap().summary
     );

@@ -53,14 +53,51 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
         h.run_length(),
         u.time
     )?;
-    for b in &f.bodies {
+    if let Some(b) = &f.subject {
         writeln!(
             out,
-            "  subject      {:?}: {} segments, {} joints ({})",
+            "  model        {:?}: {} segments, {} joints ({})",
             b.title, b.segment_count, b.joint_count, b.span
         )?;
     }
-    writeln!(out, "  total weight {:.3} {}", f.total_weight(), u.mass)?;
+    writeln!(
+        out,
+        "  bodies       {} (all segments {:.3} {})",
+        f.bodies.list.len(),
+        f.total_weight(),
+        u.mass
+    )?;
+    for b in &f.bodies.list {
+        let subject = if f.bodies.subject() == Some(b) { ", the subject" } else { "" };
+        writeln!(
+            out,
+            "    {} {}: {}, {} {}{subject} ({})",
+            b.number,
+            b.name,
+            b.segment_range(),
+            atb_checks::checklist::fmt_num(b.weight),
+            u.mass,
+            b.span
+        )?;
+        if let Some(h) = &b.human {
+            writeln!(
+                out,
+                "      human set of 15 segments {} {}{}",
+                atb_checks::checklist::fmt_num(h.weight),
+                u.mass,
+                h.stature
+                    .map(|s| format!(", standing stature {} {}", atb_checks::checklist::fmt_num(s), u.length))
+                    .unwrap_or_default()
+            )?;
+            if !h.attached.is_empty() {
+                writeln!(out, "      jointed to it, not counted: segments {:?}", h.attached)?;
+            }
+        }
+    }
+    for v in &f.vehicle_segments.vehicles {
+        writeln!(out, "  vehicle segment {} {} (C-card group {})", v.segment, v.name, v.vehicle + 1)?;
+    }
+    writeln!(out, "  ground segment  {} GRND", f.vehicle_segments.ground)?;
     for v in &f.vehicles {
         writeln!(
             out,
@@ -180,6 +217,18 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
     writeln!(out, "  warnings {}", d.warnings.len())?;
     for w in &d.warnings {
         writeln!(out, "    {w}")?;
+    }
+    writeln!(out, "  sections kept as rows {}", f.blocks.len())?;
+    for b in &f.blocks {
+        writeln!(
+            out,
+            "    {} ({}, {}): {:?}, {} rows",
+            b.span,
+            b.region,
+            b.kind.as_str(),
+            b.title,
+            b.rows.len()
+        )?;
     }
     writeln!(out, "  unparsed blocks {}", f.unparsed.len())?;
     for b in &f.unparsed {

@@ -194,7 +194,7 @@ fn pulse(a: &Analysis) -> Vec<Figure> {
                 v.pulse.iter().map(|r| r.acc_g).collect(),
                 v.pulse.iter().map(|r| r.velocity).collect(),
             ),
-            VehicleKind::Spline => (
+            VehicleKind::Spline | VehicleKind::SixDof => (
                 v.linear_history.iter().map(|r| r.time_ms).collect(),
                 v.linear_history.iter().map(|r| r.acceleration[0]).collect(),
                 v.linear_history.iter().map(|r| r.velocity[0]).collect(),

@@ -119,8 +119,11 @@ pub fn page(a: &Analysis, figures: &[Figure]) -> String {
                         tr { th { "run description" } td { (h.description[0]) br; (h.description[1]) " " (src_link(a, h.span)) } }
                         tr { th { "date (card A.1)" } td { (h.date) } }
                         tr { th { "units" } td { "length " (u.length) ", force " (u.mass) ", time " (u.time) " " (src_link(a, h.units_span)) } }
-                        @for b in &f.bodies {
-                            tr { th { "subject" } td { (if b.title.is_empty() { "(blank title)" } else { &b.title }) ": " (b.segment_count) " segments, " (b.joint_count) " joints, total weight " (format!("{:.1}", f.total_weight())) " " (u.mass) " " (src_link(a, b.span)) } }
+                        @if let Some(b) = &f.subject {
+                            tr { th { "model (card B.1)" } td { (if b.title.is_empty() { "(blank title)" } else { &b.title }) ": " (b.segment_count) " segments, " (b.joint_count) " joints " (src_link(a, b.span)) } }
+                        }
+                        @for b in &f.bodies.list {
+                            tr { th { "body " (b.number) } td { (b.name) ": " (b.segment_range()) ", " (atb_checks::checklist::fmt_num(b.weight)) " " (u.mass) @if f.bodies.subject() == Some(b) { " — the subject" } " " (src_link(a, b.span)) } }
                         }
                         @for v in &f.vehicles {
                             tr { th { "vehicle" } td { (v.title) " (" (format!("{:?}", v.kind).to_lowercase()) ") " (src_link(a, v.span)) } }
@@ -246,7 +249,8 @@ pub fn cited_lines(a: &Analysis) -> Vec<(String, String, Blocks)> {
             a.file.header.units_span,
             a.file.header.program_span,
         ])
-        .chain(a.file.bodies.iter().map(|b| b.span))
+        .chain(a.file.subject.iter().map(|b| b.span))
+        .chain(a.file.bodies.list.iter().map(|b| b.span))
         .chain(a.file.vehicles.iter().map(|v| v.span))
         .filter(|s| s.line > 0)
         .collect();

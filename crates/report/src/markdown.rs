@@ -56,15 +56,16 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
         "- units: length {}, force {}, time {} (page {}, line {})",
         h.units.length, h.units.mass, h.units.time, h.units_span.page, h.units_span.line
     );
-    for b in &f.bodies {
+    for b in &f.bodies.list {
         let _ = writeln!(
             s,
-            "- subject: {}: {} segments, {} joints, total weight {:.1} {} (page {}, line {})",
-            cell(&b.title),
-            b.segment_count,
-            b.joint_count,
-            f.total_weight(),
+            "- body {}: {}: {}, {} {}{} (page {}, line {})",
+            b.number,
+            cell(&b.name),
+            b.segment_range(),
+            atb_checks::checklist::fmt_num(b.weight),
             h.units.mass,
+            if f.bodies.subject() == Some(b) { " — the subject" } else { "" },
             b.span.page,
             b.span.line
         );

@@ -1,66 +1,11 @@
 //! Page 1 banner and Cards A: program version, date, run description,
 //! units, gravity, integration control and the NPRT print-control array.
 
-use serde::{Deserialize, Serialize};
-
 use crate::cursor::{key_values, lookup, Cursor};
 use crate::error::{ReadError, Result};
 use crate::fortran::{field_int, fixed_fields};
 use crate::text::{card_tag, decode, trim, Span};
-
-/// The units printed on card A.3, as printed (trimmed): e.g. `IN.`, `LB.`, `SEC.`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Units {
-    pub length: String,
-    pub mass: String,
-    pub time: String,
-}
-
-/// Banner and Cards A.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Header {
-    /// Version from the banner line, e.g. `5.3.1`.
-    pub program_version: String,
-    /// The banner line as printed, e.g. `PROGRAM ATB  Version 5.3.1  (July 10, 2004    )`.
-    pub program_line: String,
-    pub program_span: Span,
-    /// Card A.1 date field (12 characters, trimmed).
-    pub date: String,
-    /// The two run-description lines of card A.1.
-    pub description: [String; 2],
-    pub units: Units,
-    /// Gravity vector in UNITL/UNITT².
-    pub gravity: [f64; 3],
-    /// G in UNITL/UNITT² (ATB sets it to |gravity| when the card gives 0).
-    pub g: f64,
-    pub ndint: i64,
-    pub nsteps: i64,
-    /// Output interval DT, in UNITT.
-    pub dt: f64,
-    /// Initial, largest and smallest integrator step, in UNITT.
-    pub h0: f64,
-    pub hmax: f64,
-    pub hmin: f64,
-    /// NPRT(1..=36) print-control array.
-    pub nprt: Vec<i64>,
-    /// Span of the `Cards A` line.
-    pub span: Span,
-    pub units_span: Span,
-    pub integration_span: Span,
-    pub nprt_span: Span,
-}
-
-impl Header {
-    /// Run length NSTEPS·DT in UNITT.
-    pub fn run_length(&self) -> f64 {
-        self.nsteps as f64 * self.dt
-    }
-
-    /// NPRT(k), 1-based as in the ATB documentation.
-    pub fn nprt(&self, k: usize) -> Option<i64> {
-        k.checked_sub(1).and_then(|i| self.nprt.get(i)).copied()
-    }
-}
+pub use atb_model::a::*;
 
 const SECTION: &str = "Cards A";
 
@@ -131,15 +76,18 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<Header> {
         .position(|l| l.contains("UNITL"))
         .ok_or_else(|| cur.truncated(SECTION, "the UNITL/UNITM/UNITT line (card A.3)"))?;
     let between = rest.get(..units_rel).unwrap_or(&[]);
-    let description = if let [_, d1, d2, _, _] = between {
+    let (description, description_spans) = if let [_, d1, d2, _, _] = between {
         // Printed layout: blank, comment 1, comment 2, blank, blank.
-        [d1.text(1, 81), d2.text(1, 81)]
+        (
+            [d1.text(1, 81), d2.text(1, 81)],
+            [d1.span(), d2.span()],
+        )
     } else {
-        let mut d = between
-            .iter()
-            .filter(|l| !l.is_blank())
-            .map(|l| l.text(1, 81));
-        [d.next().unwrap_or_default(), d.next().unwrap_or_default()]
+        let mut d = between.iter().filter(|l| !l.is_blank());
+        let (a, b) = (d.next(), d.next());
+        let text = |l: Option<&crate::text::Line<'_>>| l.map(|l| l.text(1, 81)).unwrap_or_default();
+        let span = |l: Option<&crate::text::Line<'_>>| l.map(|l| l.span()).unwrap_or(a_line.span());
+        ([text(a), text(b)], [span(a), span(b)])
     };
     cur.pos += units_rel;
     let ul = cur.expect_line(SECTION, "card A.3")?;
@@ -237,6 +185,7 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<Header> {
         program_span,
         date,
         description,
+        description_spans,
         units,
         gravity,
         g,

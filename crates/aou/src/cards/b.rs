@@ -2,126 +2,21 @@
 //! B.4 joint spring characteristics, B.5 joint viscous and lock data, B.6
 //! integration convergence test inputs.
 
-use serde::{Deserialize, Serialize};
-
 use crate::cursor::{get, indexed_rows, vec3, Cursor, IndexedRow};
 use crate::error::{ReadError, Result};
-use crate::text::{find, Line, Span};
-
-/// Card B.1: the subject and its counts.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Body {
-    /// Subject title as printed (`95TH PERCENTILE MALE`; may be blank).
-    pub title: String,
-    pub segment_count: i64,
-    pub joint_count: i64,
-    pub span: Span,
-}
-
-/// Card B.2: one segment. Symbols repeat when a model holds several
-/// occupants; identify segments by `index`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Segment {
-    pub index: i64,
-    pub symbol: String,
-    /// Weight, in force units (UNITM as printed, e.g. lb).
-    pub weight: f64,
-    /// Principal moments of inertia, in UNITM·UNITT²·UNITL.
-    pub moments: [f64; 3],
-    /// Contact-ellipsoid semi-axes a, b, c, in UNITL.
-    pub semiaxes: [f64; 3],
-    /// Ellipsoid centre in the segment frame, in UNITL.
-    pub center: [f64; 3],
-    /// Principal axes yaw, pitch, roll, in degrees.
-    pub principal_axes_deg: [f64; 3],
-    pub span: Span,
-}
-
-/// One end of a joint's axis definition: rotation-axis ids (when printed) and
-/// angles in degrees.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct JointAxes {
-    /// Axis numbers ID1..ID3 (printed by the sled layout only).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub ids: Option<[i64; 3]>,
-    pub angles_deg: [f64; 3],
-}
-
-/// Card B.3: joint `index` joins segment `parent` (the JNT column) to segment
-/// `child` = index + 1.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Joint {
-    pub index: i64,
-    pub symbol: String,
-    pub parent: i64,
-    pub child: i64,
-    /// Joint type (PIN column).
-    pub pin: i64,
-    /// Joint location in the parent's frame and in the child's, UNITL.
-    pub location_parent: [f64; 3],
-    pub location_child: [f64; 3],
-    pub axes_parent: JointAxes,
-    pub axes_child: JointAxes,
-    pub span: Span,
-}
-
-/// Spring characteristics of one joint (B.4), flexural then torsional.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct JointSpring {
-    pub joint: i64,
-    pub symbol: String,
-    pub flexural: SpringCoefficients,
-    pub torsional: SpringCoefficients,
-    pub span: Span,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SpringCoefficients {
-    /// Linear, quadratic, cubic coefficient, in UNITL·UNITM/deg^J.
-    pub coefficients: [f64; 3],
-    pub energy_dissipation: f64,
-    /// Joint stop, in degrees.
-    pub stop_deg: f64,
-}
-
-/// Viscous and lock/unlock characteristics of one joint (B.5).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct JointViscous {
-    pub joint: i64,
-    pub symbol: String,
-    /// In UNITL·UNITM·UNITT/deg.
-    pub viscous: f64,
-    /// In UNITL·UNITM.
-    pub coulomb_friction: f64,
-    /// In deg/UNITT.
-    pub full_friction_velocity: f64,
-    pub max_locked_torque: f64,
-    pub min_unlocked_torque: f64,
-    /// In rad/UNITT.
-    pub min_unlocked_velocity: f64,
-    pub impulse_restitution: f64,
-    pub span: Span,
-}
-
-/// Integration convergence test inputs of one segment (B.6): magnitude test,
-/// absolute and relative error for angular velocity, linear velocity, angular
-/// acceleration and linear acceleration, in that order.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ConvergenceInput {
-    pub segment: i64,
-    pub symbol: String,
-    pub values: [[f64; 3]; 4],
-    pub span: Span,
-}
+use crate::text::{find, Line};
+pub use atb_model::b::*;
+use atb_model::NotPrinted;
 
 #[derive(Debug, Default)]
 pub(crate) struct BCards {
-    pub bodies: Vec<Body>,
+    pub subject: Option<SubjectCard>,
     pub segments: Vec<Segment>,
     pub joints: Vec<Joint>,
     pub joint_springs: Vec<JointSpring>,
     pub joint_viscous: Vec<JointViscous>,
     pub convergence_inputs: Vec<ConvergenceInput>,
+    pub slip_joints: Vec<SlipJointUnlock>,
 }
 
 // Symbols are A4 in 0-based columns [4, 8) of every B table row.
@@ -163,44 +58,107 @@ pub(crate) fn parse_b1_b2(cur: &mut Cursor<'_>, out: &mut BCards) -> Result<()> 
         .map(|p| p + "Test Subject".len())
         .unwrap_or(0);
     let title = l.text(title_start, nseg_start);
-    out.bodies.push(Body {
+    out.subject = Some(SubjectCard {
         title,
         segment_count,
         joint_count,
         span: l.span(),
     });
     // Header lines of B.2 down to the first row.
-    skip_until_row(cur, 13);
-    let rows = indexed_rows(cur, SYM.0, SYM.1, Some(13), &["Test Subject"]);
-    for r in rows {
-        out.segments.push(Segment {
-            index: r.index,
-            symbol: r.symbol,
-            weight: get(&r.values, 0),
-            moments: vec3(&r.values, 1),
-            semiaxes: vec3(&r.values, 4),
-            center: vec3(&r.values, 7),
-            principal_axes_deg: vec3(&r.values, 10),
-            span: r.span,
-        });
+    let start = cur.pos;
+    while let Some(l) = cur.peek() {
+        if b2_row(&l).is_some() || cur.pos - start > 12 {
+            break;
+        }
+        cur.pos += 1;
+    }
+    if cur.peek().is_none_or(|l| b2_row(&l).is_none()) {
+        cur.pos = start;
+        return Ok(());
+    }
+    loop {
+        let save = cur.pos;
+        cur.skip_furniture(&["Test Subject"]);
+        let Some(l) = cur.peek() else { break };
+        let Some(seg) = b2_row(&l) else {
+            cur.pos = save;
+            break;
+        };
+        out.segments.push(seg);
+        cur.pos += 1;
     }
     Ok(())
 }
 
-/// Skip header lines until a line that reads as an indexed row with `n` values.
-fn skip_until_row(cur: &mut Cursor<'_>, n: usize) {
-    let start = cur.pos;
-    while let Some(l) = cur.peek() {
-        if crate::cursor::indexed_row(&l, SYM.0, SYM.1).is_some_and(|r| r.values.len() == n) {
-            return;
+/// The B.2 echo row (INPUT_BCARDS format 140): `I3, 1X, A4`, weight in
+/// columns 9–22, the three principal moments in F9.4 fields (columns 23–51,
+/// the first two columns wider), semi-axes, centre (F8.3 each, after two
+/// blanks) and principal-axis angles (F9.2). Read by columns, because a heavy
+/// segment's moments do not fit F9.4 and print as asterisks that run into
+/// each other (`5700.0000******************`): those fields are marked as not
+/// printed and the rest of the row is kept.
+const B2_FIELDS: [(&str, usize, usize); 13] = [
+    ("weight", 8, 22),
+    ("moments[0]", 22, 33),
+    ("moments[1]", 33, 42),
+    ("moments[2]", 42, 51),
+    ("semiaxes[0]", 51, 61),
+    ("semiaxes[1]", 61, 69),
+    ("semiaxes[2]", 69, 77),
+    ("center[0]", 77, 87),
+    ("center[1]", 87, 95),
+    ("center[2]", 95, 103),
+    ("principal_axes_deg[0]", 103, 113),
+    ("principal_axes_deg[1]", 113, 122),
+    ("principal_axes_deg[2]", 122, 131),
+];
+
+fn b2_row(l: &Line<'_>) -> Option<Segment> {
+    let index = crate::fortran::field_int(l.cols(0, 3)).ok()?;
+    let symbol = l.text(SYM.0, SYM.1);
+    let mut values = [f64::NAN; 13];
+    let mut not_printed = Vec::new();
+    let by_columns = l.bytes.len() >= 125
+        && crate::text::trim(l.cols(131, l.bytes.len())).is_empty()
+        && B2_FIELDS.iter().zip(values.iter_mut()).all(|((name, a, b), v)| {
+            let field = l.cols(*a, *b);
+            match crate::fortran::field_real(field) {
+                Ok(x) => {
+                    *v = x;
+                    true
+                }
+                Err(crate::fortran::NumberError::Overflow(text)) => {
+                    let lead = field.iter().take_while(|c| crate::text::is_space(**c)).count();
+                    not_printed.push(NotPrinted {
+                        field: (*name).to_string(),
+                        printed: text,
+                        span: l.span().at_column(a + lead + 1),
+                    });
+                    true
+                }
+                Err(_) => false,
+            }
+        });
+    if !by_columns {
+        // Another layout: blank-separated numbers, all thirteen of them.
+        not_printed.clear();
+        let v = crate::fortran::numbers(l.cols(SYM.1, l.bytes.len())).ok()?;
+        if v.len() != 13 || v.iter().any(|x| x.is_nan()) {
+            return None;
         }
-        if cur.pos - start > 12 {
-            cur.pos = start;
-            return;
-        }
-        cur.pos += 1;
+        values.copy_from_slice(&v);
     }
-    cur.pos = start;
+    Some(Segment {
+        index,
+        symbol,
+        weight: get(&values, 0),
+        moments: vec3(&values, 1),
+        semiaxes: vec3(&values, 4),
+        center: vec3(&values, 7),
+        principal_axes_deg: vec3(&values, 10),
+        not_printed,
+        span: l.span(),
+    })
 }
 
 /// Lines of a table header: consumed when they are the known header words.

@@ -3,120 +3,11 @@
 //! and position), a spline fit (with the printed linear and angular time
 //! histories), or a half-sine. Also the "Vehicle Paths to Ground" page.
 
-use serde::{Deserialize, Serialize};
-
 use crate::cursor::{get, key_values, lookup, vec3, Cursor};
 use crate::error::{ReadError, Result};
 use crate::fortran::{field_real, fixed_fields, numbers};
 use crate::text::{Line, Span};
-
-/// Card C.2 as echoed.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct VehicleParams {
-    /// Vehicle yaw, pitch, roll, degrees.
-    pub yaw: f64,
-    pub pitch: f64,
-    pub roll: f64,
-    /// Initial velocity, UNITL/UNITT.
-    pub vips: f64,
-    /// Half-sine duration, UNITT.
-    pub vtime: f64,
-    /// Initial position, UNITL.
-    pub x0: [f64; 3],
-    /// 0 half-sine, > 0 table points, < 0 six-degree-of-freedom/spline options.
-    pub natab: i64,
-    /// Table start time and spacing, UNITT.
-    pub at0: f64,
-    pub adt: f64,
-    pub i1: i64,
-    pub i3: i64,
-    pub mseg: i64,
-    pub span: Span,
-}
-
-/// Which motion a vehicle has.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum VehicleKind {
-    Table,
-    Spline,
-    HalfSine,
-}
-
-/// One row of the unidirectional table: time in ms, deceleration in G (positive
-/// = deceleration along the vehicle's x), ATB's integrated velocity in
-/// UNITL/UNITT and position in UNITL.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct PulseRow {
-    pub time_ms: f64,
-    pub acc_g: f64,
-    pub velocity: f64,
-    pub position: f64,
-    pub span: Span,
-}
-
-/// Spline-fit input (NATAB < 0, "Spline-Fit Tabular Input").
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SplineInput {
-    pub ltype: i64,
-    pub lfit: i64,
-    pub npts: i64,
-    /// Initial linear position (UNITL) and angular position yaw/pitch/roll (deg).
-    pub initial_position: [f64; 3],
-    pub initial_angles_deg: [f64; 3],
-    /// Initial linear velocity (UNITL/UNITT) and angular velocity (deg/UNITT).
-    pub initial_velocity: [f64; 3],
-    pub initial_angular_velocity_deg: [f64; 3],
-    /// Input table: time (UNITT), linear deceleration x/y/z (G), angular
-    /// acceleration x/y/z (deg/UNITT²).
-    pub points: Vec<SplinePoint>,
-    pub span: Span,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SplinePoint {
-    pub time: f64,
-    pub linear_decel_g: [f64; 3],
-    pub angular_acc_deg: [f64; 3],
-    pub span: Span,
-}
-
-/// A row of "Vehicle Linear Time History" (decelerations G, velocities
-/// UNITL/UNITT, displacements UNITL) or "Vehicle Angular Time History"
-/// (accelerations deg/UNITT², velocities deg/UNITT, displacements deg).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct VehicleHistoryRow {
-    pub time_ms: f64,
-    pub acceleration: [f64; 3],
-    pub velocity: [f64; 3],
-    pub displacement: [f64; 3],
-    pub span: Span,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Vehicle {
-    pub title: String,
-    pub kind: VehicleKind,
-    pub params: VehicleParams,
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub pulse: Vec<PulseRow>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub spline: Option<SplineInput>,
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub linear_history: Vec<VehicleHistoryRow>,
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub angular_history: Vec<VehicleHistoryRow>,
-    pub span: Span,
-}
-
-/// "Vehicle Paths to Ground": vehicle segment, coordinate category, path.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct VehiclePath {
-    pub vehicle_segment: i64,
-    pub coord: i64,
-    pub path: Vec<i64>,
-    pub span: Span,
-}
+pub use atb_model::c::*;
 
 const SECTION: &str = "Cards C";
 
@@ -183,9 +74,22 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<Vehicle> {
         spline: None,
         linear_history: Vec::new(),
         angular_history: Vec::new(),
+        notes: Vec::new(),
         span: head.span(),
     };
-    cur.skip_blank();
+    // VINTST messages about ignored C.2 fields come before the motion block.
+    loop {
+        cur.skip_blank();
+        let Some(l) = cur.peek() else { break };
+        let block = l.contains("Unidirectional Vehicle Position Tables")
+            || l.contains("Spline-Fit Tabular Input")
+            || l.contains("Vehicle Linear Time History");
+        if block || l.starts_page() || vehicle.notes.len() >= 20 {
+            break;
+        }
+        vehicle.notes.push((l.span(), l.to_text().trim().to_string()));
+        cur.advance();
+    }
     match cur.peek() {
         Some(l) if l.contains("Unidirectional Vehicle Position Tables") => {
             cur.advance();
@@ -207,7 +111,19 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<Vehicle> {
         }
         Some(l) if l.contains("Spline-Fit Tabular Input") => {
             cur.advance();
-            vehicle.spline = Some(parse_spline(cur, l.span())?);
+            let spline = parse_spline(cur, l.span())?;
+            if spline.ltype == 0 {
+                vehicle.kind = VehicleKind::SixDof;
+            }
+            vehicle.spline = Some(spline);
+            parse_histories(cur, &mut vehicle);
+        }
+        Some(l) if l.contains("Vehicle Linear Time History") => {
+            // Option 3: the six-degree-of-freedom table goes straight to the
+            // histories (no spline block, FORMAT.md §1.3.4).
+            if vehicle.params.natab < 0 {
+                vehicle.kind = VehicleKind::SixDof;
+            }
             parse_histories(cur, &mut vehicle);
         }
         _ => {}
@@ -277,12 +193,26 @@ fn parse_spline(cur: &mut Cursor<'_>, span: Span) -> Result<SplineInput> {
         need("LFIT")? as i64,
         need("NPTS")? as i64,
     );
-    let mut pos = Vec::new();
-    let mut vel = Vec::new();
-    // Two label lines each followed by a `X= .. Y= .. Z= ..` line.
-    for target in [&mut pos, &mut vel] {
+    let mut pos = vec![f64::NAN; 6];
+    let mut vel = vec![f64::NAN; 6];
+    // Initial conditions: position for LTYPE 2, position and velocity for
+    // LTYPE 3, none for LTYPE 1 (VSPLIN formats 130/135): a label line, then a
+    // `X= .. Y= .. Z= ..` line.
+    let groups = match ltype {
+        2 => 1,
+        3 => 2,
+        _ => 0,
+    };
+    for target in [&mut pos, &mut vel].into_iter().take(groups) {
         cur.skip_blank();
-        let _label = cur.expect_line(SECTION, "the spline initial-condition label")?;
+        let label = cur.expect_line(SECTION, "the spline initial-condition label")?;
+        if !label.contains("Initial") {
+            return Err(ReadError::syntax(
+                label.span(),
+                "an `Initial Linear Position` / `Initial Linear Velocity` label",
+                label.to_text(),
+            ));
+        }
         let kl = cur.expect_line(SECTION, "the spline initial conditions")?;
         *target = key_values(kl.bytes).into_iter().map(|(_, v)| v).collect();
     }
@@ -384,10 +314,13 @@ fn parse_histories(cur: &mut Cursor<'_>, vehicle: &mut Vehicle) {
     }
 }
 
-/// "Vehicle Paths to Ground" page.
+/// "Vehicle Paths to Ground" page (VPATH formats 115–135): prose, the
+/// column header, then per vehicle a name line (vehicle, coordinate system,
+/// path of reference segments) and a number line (the ground printed as 0).
 pub(crate) fn parse_paths(cur: &mut Cursor<'_>) -> Vec<VehiclePath> {
     cur.advance();
     let mut out = Vec::new();
+    let mut names: Vec<String> = Vec::new();
     while let Some(l) = cur.peek() {
         if l.starts_page() {
             break;
@@ -395,8 +328,7 @@ pub(crate) fn parse_paths(cur: &mut Cursor<'_>) -> Vec<VehiclePath> {
         let is_prose = l.contains("ground (inertial)")
             || l.contains("coord category")
             || l.contains("accelerometer data")
-            || l.contains("Vehicle Path to Ground")
-            || l.contains("VEH   GRND");
+            || l.contains("Vehicle Path to Ground");
         if l.is_blank() || is_prose {
             cur.advance();
             continue;
@@ -404,6 +336,7 @@ pub(crate) fn parse_paths(cur: &mut Cursor<'_>) -> Vec<VehiclePath> {
         match numbers(l.bytes) {
             Ok(v) if v.len() >= 2 => {
                 out.push(VehiclePath {
+                    names: std::mem::take(&mut names),
                     vehicle_segment: get(&v, 0) as i64,
                     coord: get(&v, 1) as i64,
                     path: v.iter().skip(2).map(|x| *x as i64).collect(),
@@ -411,7 +344,19 @@ pub(crate) fn parse_paths(cur: &mut Cursor<'_>) -> Vec<VehiclePath> {
                 });
                 cur.advance();
             }
-            _ => break,
+            _ => {
+                // A name line: A4 names only (`VEH1  GRND    GRND`).
+                let text = l.to_text();
+                let words: Vec<String> = text.split_whitespace().map(str::to_string).collect();
+                let all_names = !words.is_empty()
+                    && words.len() <= 21
+                    && words.iter().all(|w| w.len() <= 4 && w.chars().any(|c| c.is_ascii_alphabetic()));
+                if !all_names || !names.is_empty() {
+                    break;
+                }
+                names = words;
+                cur.advance();
+            }
         }
     }
     out
