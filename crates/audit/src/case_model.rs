@@ -107,6 +107,40 @@ pub fn backrest_contacts(file: &AouFile, t: &crate::Thresholds) -> Vec<(usize, u
         .collect()
 }
 
+/// Whether the paper's rod model describes this case: a human subject,
+/// seated (a seat-back plane contacts the subject's torso), loaded by a
+/// vehicle pulse. Otherwise the reason it does not, in one sentence.
+pub fn rod_model_fit(file: &AouFile, t: &crate::Thresholds, conv: &crate::units::Conv) -> Result<(), String> {
+    use crate::case_kind::{delivery, DeliveryKind};
+    let Some(subject) = file.bodies.subject() else {
+        return Err("the model holds no standard 15-segment human, so there is no seated occupant for the rod model".into());
+    };
+    let on_back: Vec<usize> = backrest_contacts(file, t)
+        .into_iter()
+        .filter(|(k, _)| {
+            file.plane_contacts
+                .get(*k)
+                .is_some_and(|c| subject.segments.contains(&c.contact_segment))
+        })
+        .map(|(k, _)| k)
+        .collect();
+    if on_back.is_empty() {
+        return Err(format!(
+            "no seat-back plane contacts the subject ({}): the rod model describes a seated occupant pressed into a seat back, which this case does not have",
+            subject.name
+        ));
+    }
+    let d = delivery(file, conv);
+    match d.kind {
+        DeliveryKind::DecelerationTable | DeliveryKind::HalfSine | DeliveryKind::PrescribedMotion => Ok(()),
+        other => Err(format!(
+            "the crash is delivered as {} ({}), not as a vehicle pulse loading the occupant into the seat back",
+            other.label(),
+            d.line
+        )),
+    }
+}
+
 /// Backrest stiffnesses of a case, in the file's force/length units.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct BackrestStiffness {

@@ -48,6 +48,8 @@ pub fn fmt_num(x: f64) -> String {
     if !x.is_finite() {
         return format!("{x}");
     }
+    // No negative zero: a value that prints as 0 is 0.
+    let x = x + 0.0;
     let a = x.abs();
     let s = if a >= 1000.0 {
         format!("{x:.1}")
@@ -62,6 +64,22 @@ pub fn fmt_num(x: f64) -> String {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {
         s
+    }
+}
+
+/// A speed or Δv converted at the edge (mph, km/h, ft/s): two decimals.
+pub fn fmt_2(x: f64) -> String {
+    format!("{x:.2}")
+}
+
+/// A signed percentage to one decimal, without a negative zero: `+1.3 %`,
+/// `0.0 %`.
+pub fn fmt_pct(x: f64) -> String {
+    let r = (x * 10.0).round() / 10.0;
+    if r == 0.0 {
+        "0.0 %".into()
+    } else {
+        format!("{r:+.1} %")
     }
 }
 
@@ -144,6 +162,66 @@ impl Item {
         };
     }
 
+    /// Make the summary one line of at most `max` characters for the
+    /// checklist table: kept when it fits; otherwise the worst findings
+    /// first (their subjects, or the one flagged finding's own summary cut at
+    /// a word), then `and N more`. The findings keep every detail.
+    pub fn shorten(&mut self, max: usize) {
+        self.summary = self.summary.replace('\n', " ");
+        if self.summary.chars().count() <= max {
+            return;
+        }
+        let mut fs: Vec<&Finding> = self.findings.iter().collect();
+        fs.sort_by(|a, b| b.status.cmp(&a.status));
+        let flagged: Vec<&Finding> = fs.iter().copied().filter(|f| f.status >= Status::Warn).collect();
+        let (head, pool) = match flagged.as_slice() {
+            [] => {
+                // Nothing flagged: the summary's own first clauses.
+                self.summary = cut_clauses(&self.summary, max);
+                return;
+            }
+            [one] => {
+                let text = if self.summary.contains(&one.summary) {
+                    self.summary.clone()
+                } else {
+                    format!("{}: {}", one.subject, one.summary)
+                };
+                self.summary = cut_clauses(&text, max);
+                return;
+            }
+            many => (
+                format!(
+                    "{} of {} findings {}: ",
+                    many.len(),
+                    fs.len(),
+                    if many.iter().any(|f| f.status == Status::Fail) { "fail or warn" } else { "warn" }
+                ),
+                flagged,
+            ),
+        };
+        if pool.is_empty() {
+            self.summary = cut_words(&self.summary, max);
+            return;
+        }
+        let mut out = head;
+        let mut used = 0;
+        for (k, f) in pool.iter().enumerate() {
+            let rest = pool.len() - k - 1;
+            let tail = if rest > 0 { format!("; and {rest} more") } else { String::new() };
+            let piece = if used == 0 { f.subject.clone() } else { format!("; {}", f.subject) };
+            if out.chars().count() + piece.chars().count() + tail.chars().count() > max {
+                break;
+            }
+            out.push_str(&piece);
+            used += 1;
+        }
+        let left = pool.len() - used;
+        if left > 0 {
+            out.push_str(&format!("{}and {left} more", if used > 0 { "; " } else { "" }));
+        }
+        self.summary = cut_words(&out, max);
+    }
+
     /// Add a finding; the item's status becomes the worst of its findings.
     pub fn add(&mut self, f: Finding) {
         self.status = if self.findings.is_empty() {
@@ -160,6 +238,52 @@ impl Item {
     }
 }
 
+/// `text` cut after its last `; ` clause that fits in `max` characters
+/// (with `…`), or at a word when even the first clause is too long.
+fn cut_clauses(text: &str, max: usize) -> String {
+    if text.chars().count() <= max {
+        return text.to_string();
+    }
+    let mut out = String::new();
+    for clause in text.split("; ") {
+        let extra = if out.is_empty() { 0 } else { 2 };
+        if out.chars().count() + extra + clause.chars().count() + 2 > max {
+            break;
+        }
+        if !out.is_empty() {
+            out.push_str("; ");
+        }
+        out.push_str(clause);
+    }
+    if out.is_empty() {
+        return cut_words(text, max);
+    }
+    out.push_str("; …");
+    out
+}
+
+/// `text` cut at a word boundary to at most `max` characters, with `…`.
+fn cut_words(text: &str, max: usize) -> String {
+    if text.chars().count() <= max {
+        return text.to_string();
+    }
+    let mut out = String::new();
+    for w in text.split(' ') {
+        if out.chars().count() + w.chars().count() + 2 > max {
+            break;
+        }
+        if !out.is_empty() {
+            out.push(' ');
+        }
+        out.push_str(w);
+    }
+    if out.is_empty() {
+        out = text.chars().take(max.saturating_sub(1)).collect();
+    }
+    out.push('…');
+    out
+}
+
 /// The checklist of one file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Checklist {
@@ -172,6 +296,9 @@ pub struct Checklist {
     /// The thresholds used, as a table (the report prints them).
     pub thresholds: crate::Thresholds,
 }
+
+/// The longest one-line summary an item carries in the checklist table.
+pub const SUMMARY_MAX: usize = 200;
 
 impl Checklist {
     pub fn item(&self, id: &str) -> Option<&Item> {

@@ -16,6 +16,7 @@
 //! # Ok::<(), atb_aou::ReadError>(())
 //! ```
 
+pub mod case_kind;
 pub mod case_model;
 pub mod checklist;
 pub mod checks;
@@ -55,7 +56,14 @@ pub fn audit(file: &AouFile, opts: &Options) -> Checklist {
         conv: units::Conv::new(&file.header.units),
         claimed_dv_m_s: opts.claimed_dv_m_s,
     };
-    let items = checks::ALL.iter().map(|check| check(&ctx)).collect();
+    let items = checks::ALL
+        .iter()
+        .map(|check| {
+            let mut item = check(&ctx);
+            item.shorten(checklist::SUMMARY_MAX);
+            item
+        })
+        .collect();
     Checklist {
         file: opts.file_name.clone(),
         companion_files: file.companions.iter().map(|c| c.file.clone()).collect(),

@@ -11,6 +11,9 @@ pub struct Thresholds {
     /// within these fractions, warn beyond.
     pub subject_weight_tolerance: f64,
     pub subject_height_tolerance: f64,
+    /// A contact open by less than this at t = 0 is listed with the
+    /// deflected ones (in).
+    pub initial_gap_in: f64,
     /// Claimed Δv: warn beyond this fraction of the claim, fail beyond `claimed_dv_fail`.
     pub claimed_dv_warn: f64,
     pub claimed_dv_fail: f64,
@@ -49,6 +52,7 @@ impl Default for Thresholds {
         Thresholds {
             subject_weight_tolerance: 0.02,
             subject_height_tolerance: 0.02,
+            initial_gap_in: 0.05,
             claimed_dv_warn: 0.10,
             claimed_dv_fail: 0.25,
             stiffness_warn_lb_in: 300.0,

@@ -149,11 +149,28 @@ fn duplicate_collinear_and_reversed_planes() {
             "  Point 3        1.0000     -9.0000    -49.0000",
             "  Point 3       10.0000     -8.0000    -10.0000",
         );
+    // Used by different segments (LT on plane 1, UT on plane 2): a normal
+    // modelling device, reported once as information.
     let l = audit_text(&dup, Thresholds::default());
     let g = l.item("geometry.planes").unwrap();
-    assert_eq!(g.status, Status::Warn);
+    assert_eq!(g.status, Status::Pass, "{}", g.summary);
+    let grp = g
+        .findings
+        .iter()
+        .find(|f| f.subject == "identical planes 1, 2")
+        .unwrap();
+    assert_eq!(grp.status, Status::Info);
+    assert!(grp.summary.contains("each one plane only"), "{}", grp.summary);
+    // The same segment (LT) on both identical planes: its force counts twice.
+    let both = dup.replace(
+        "0      2-  4          3- -3",
+        "0      2-  4          1-  1",
+    );
+    let l = audit_text(&both, Thresholds::default());
+    let g = l.item("geometry.planes").unwrap();
+    assert_eq!(g.status, Status::Fail, "{}", g.summary);
     assert!(
-        g.summary.contains("same three points as plane 2"),
+        g.summary.contains("segment 1 LT contacts planes [1, 2]"),
         "{}",
         g.summary
     );

@@ -19,6 +19,25 @@ fn corpus() -> Option<PathBuf> {
     }
 }
 
+/// Every `.aou` of the corpus, found by walking its folder.
+fn corpus_aou() -> Vec<PathBuf> {
+    let Some(root) = corpus() else { return Vec::new() };
+    let mut out = Vec::new();
+    let mut dirs = vec![root];
+    while let Some(d) = dirs.pop() {
+        for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                dirs.push(p);
+            } else if p.extension().is_some_and(|x| x.eq_ignore_ascii_case("aou")) {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
 fn fixture(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../fixtures")
@@ -54,20 +73,27 @@ fn sled() {
     let list = run(&c.join("sled/sledout.aou"), None);
     let dv = list.item("pulse.delta_v").unwrap();
     assert_eq!(dv.status, Status::Pass, "{}", dv.summary);
-    let f = &dv.findings[0];
-    assert!(
-        (num(
-            &f.evidence,
-            "G·∫A dt by trapezoid rule (positive: deceleration)"
-        ) - 308.8704)
-            .abs()
-            < 1e-9
+    let f = dv
+        .findings
+        .iter()
+        .find(|f| f.subject.starts_with("vehicle 1 "))
+        .unwrap();
+    let atb = num(
+        &f.evidence,
+        "|Δv| over [0, NSTEPS·DT] by ATB's rule (quadratics over pairs of intervals = Simpson)",
     );
-    assert!((num(&f.evidence, "|Δv| by trapezoid rule") - 17.55).abs() < 0.005);
-    assert_eq!(num(&f.evidence, "printed velocity, last row"), -308.8704);
-    assert!(dv.summary.contains("308.87"), "{}", dv.summary);
-    assert!(dv.summary.contains("17.55 mph"), "{}", dv.summary);
-
+    assert!((atb - 308.8704).abs() < 1e-9, "{atb}");
+    let trap = num(
+        &f.evidence,
+        "|Δv| over the same interval by the trapezoid rule (cross-check)",
+    );
+    assert!((trap - 308.8704).abs() < 1e-9, "{trap}");
+    assert!((num(&f.evidence, "|Δv| by ATB's rule") - 17.55).abs() < 0.005);
+    assert_eq!(
+        num(&f.evidence, "printed velocity, last row within the run"),
+        -308.8704
+    );
+    assert!(dv.summary.starts_with("vehicle deceleration table: Δv 308.87 IN./SEC. = 17.55 mph"), "{}", dv.summary);
     let claimed = run(&c.join("sled/sledout.aou"), Some("8.5mph"));
     assert_eq!(claimed.item("pulse.delta_v").unwrap().status, Status::Fail);
 
@@ -117,28 +143,18 @@ fn sled() {
     assert!((k - 1707.4).abs() < 0.5, "{k}");
     assert_eq!(cl.status, Status::Fail);
 
+    // Planes 2 and 6 repeat each other: one identical group, reported once
+    // (info), and no segment contacts both, so no fail.
     let gp = list.item("geometry.planes").unwrap();
-    for (p, q) in [(2, 6), (6, 2)] {
-        let f = gp
-            .findings
-            .iter()
-            .find(|f| f.subject.starts_with(&format!("plane {p} ")))
-            .unwrap();
-        assert_eq!(f.status, Status::Warn);
-        assert!(
-            f.summary
-                .contains(&format!("same three points as plane {q} ")),
-            "{}",
-            f.summary
-        );
-    }
-    assert_eq!(
-        gp.findings
-            .iter()
-            .filter(|f| f.status == Status::Warn)
-            .count(),
-        2
-    );
+    let groups: Vec<_> = gp
+        .findings
+        .iter()
+        .filter(|f| f.subject.starts_with("identical planes"))
+        .collect();
+    assert_eq!(groups.len(), 1, "{groups:#?}");
+    assert_eq!(groups[0].subject, "identical planes 2, 6");
+    assert_eq!(groups[0].status, Status::Info);
+    assert_eq!(gp.status, Status::Pass, "{}", gp.summary);
     let tv = list.item("function.title_value").unwrap();
     assert!(tv.summary.contains("CREST=0.25 but D3"), "{}", tv.summary);
     assert_eq!(list.item("run.completed").unwrap().status, Status::Pass);
@@ -158,16 +174,18 @@ fn sled() {
 fn case_2657() {
     let Some(c) = corpus() else { return };
     let list = run(&c.join("2657/2657_4.aou"), None);
+    // F_UNITY = 1 is constant 0, but no card of this run uses function 2.
     let tv = list.item("function.title_value").unwrap();
-    assert_eq!(tv.status, Status::Warn);
     let f2 = tv
         .findings
         .iter()
         .find(|f| f.subject.starts_with("function 2 "))
         .unwrap();
-    assert_eq!(f2.status, Status::Warn);
+    assert_eq!(f2.status, Status::Info);
     assert!(
-        f2.summary.contains("F_UNITY=1 but the constant is 0"),
+        f2.summary.contains("F_UNITY=1 but the constant is 0")
+            && f2.summary.contains("not used by this run")
+            && f2.summary.contains("names function 2"),
         "{}",
         f2.summary
     );
@@ -192,31 +210,20 @@ fn case_2657() {
         Status::NotApplicable
     );
     assert_eq!(list.item("run.completed").unwrap().status, Status::Pass);
-    // The spline vehicle moves at a constant 24 in/s: Δv 0.
-    assert!(list
-        .item("pulse.delta_v")
-        .unwrap()
-        .summary
-        .contains("Δv 0 IN./SEC."));
+    // A fall: the vehicle only gives the subject its walking speed.
+    let dv = list.item("pulse.delta_v").unwrap();
+    assert!(dv.summary.starts_with("a fall: the subject starts with 24 IN./SEC. (2 ft/s"), "{}", dv.summary);
+    assert!(!dv.summary.contains("Δv 0"), "{}", dv.summary);
 }
 
 /// Every evidence item of every checklist of every corpus file has a span.
 #[test]
 fn every_evidence_has_a_span() {
     let mut paths = vec![fixture("rear-impact-demo.aou"), fixture("minimal.aou")];
-    if let Some(c) = corpus() {
-        for f in [
-            "sled/sledout.aou",
-            "2657/2657_4.aou",
-            "2589/2589_10.aou",
-            "2496/2496_2.aou",
-        ] {
-            paths.push(c.join(f));
-        }
-    }
+    paths.extend(corpus_aou());
     for p in paths {
         let list = run(&p, Some("8.5mph"));
-        assert_eq!(list.items.len(), 12);
+        assert_eq!(list.items.len(), atb_checks::checks::ALL.len());
         for item in &list.items {
             for e in &item.evidence {
                 assert!(
@@ -253,7 +260,12 @@ fn demo_backrest_fires_every_backrest_check() {
     let list = run(&fixture("rear-impact-demo.aou"), Some("8.5mph"));
     let dv = list.item("pulse.delta_v").unwrap();
     assert_eq!(dv.status, Status::Pass, "{}", dv.summary);
-    assert!((num(&dv.findings[0].evidence, "|Δv| by trapezoid rule") - 8.5).abs() < 0.05);
+    // The run simulates 150.88 in/s = 8.57 mph (ATB's rule); the trapezoid
+    // gives 8.50 mph; the summary leads with the former.
+    let v = dv.findings.iter().find(|f| f.subject.starts_with("vehicle 1 ")).unwrap();
+    assert!((num(&v.evidence, "|Δv| by the trapezoid rule") - 8.50).abs() < 0.005);
+    assert!((num(&v.evidence, "|Δv| by ATB's rule") - 8.57).abs() < 0.005);
+    assert!(dv.summary.contains("Δv 150.88 IN./SEC. = 8.57 mph"), "{}", dv.summary);
     let st = list.item("contact.stiffness").unwrap();
     let ct = st
         .findings

@@ -498,7 +498,8 @@ struct ReconContact {
     inferred_peaks: usize,
     max_error_loading_inferred: f64,
     samples_compared: usize,
-    rating: atb_dynamics::iso18571::Rating,
+    /// Over the compared samples; none for a contact that never closed.
+    rating: Option<atb_dynamics::iso18571::Rating>,
     #[serde(skip)]
     rows: Vec<(f64, f64, f64, f64, f64, f64, f64)>,
 }
@@ -598,10 +599,13 @@ pub fn reconstruct_cmd(
             for c in &o.contacts {
                 writeln!(
                     out,
-                    "unit {} plane {} vs segment {} {}: peak printed {:.2} lb; RMS error {:.2} lb ({:.1} %), max {:.2} lb; beyond rounding RMS {:.2} lb ({:.2} %), max {:.2} lb; loading branch max {:.2} lb; with {} inferred unprinted peaks RMS {:.2} %; ISO/TS 18571 {:.3} ({}) over {} samples",
+                    "unit {} plane {} vs segment {} {}: peak printed {:.2} lb; RMS error {:.2} lb ({:.1} %), max {:.2} lb; beyond rounding RMS {:.2} lb ({:.2} %), max {:.2} lb; loading branch max {:.2} lb; with {} inferred unprinted peaks RMS {:.2} %; {}",
                     c.unit, c.plane, c.segment, c.segment_name, c.peak_printed, c.rms_error, c.rms_fraction * 100.0, c.max_error,
                     c.rms_error_beyond_rounding, c.rms_fraction_beyond_rounding * 100.0, c.max_error_beyond_rounding, c.max_error_loading, c.inferred_peaks, c.rms_fraction_inferred_peaks * 100.0,
-                    c.rating.overall, c.rating.grade, c.samples_compared
+                    match &c.rating {
+                        Some(x) => format!("ISO/TS 18571 {:.3} ({}) over the {} samples where either force is non-zero", x.overall, x.grade, c.samples_compared),
+                        None => "never closed: no sample to rate".to_string(),
+                    }
                 )?;
             }
         }

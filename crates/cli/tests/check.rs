@@ -34,6 +34,7 @@ fn sled_fails_with_exit_1_and_json_schema() {
             "integration.convergence",
             "run.completed",
             "geometry.planes",
+            "geometry.initial_contact",
             "joint.lumbar_shear",
             "reconstruct.contact_force"
         ]

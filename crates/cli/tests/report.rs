@@ -129,7 +129,9 @@ fn demo_report() {
         &out,
         &[
             "pulse-1",
-            "planes",
+            "initial-side",
+            "initial-front",
+            "initial-top",
             "f1-1",
             "f1-2",
             "rate-21",
@@ -163,7 +165,8 @@ fn demo_report() {
     assert_eq!(status("function.rate_factor_shape"), "warn");
     assert_eq!(status("function.example_fingerprint"), "warn");
     assert_eq!(status("pulse.delta_v"), "pass");
-    assert!(html.contains("8.5027 mph"), "Δv ≈ 8.5 mph in the page");
+    assert!(html.contains("8.57 mph"), "Δv 8.57 mph (ATB's rule) in the page");
+    assert!(html.contains("vehicle deceleration table"), "crash delivery in the summary");
     let amp = std::fs::read_to_string(out.join("figures/rod-amplification.svg")).unwrap();
     assert!(
         amp.contains("this case: modelled 1480 over measured 50 lb/in"),
@@ -183,12 +186,11 @@ fn demo_report() {
 fn every_corpus_file_reports() {
     let Some(c) = corpus() else { return };
     let d = support::tmp("atb-report-test", "corpus");
-    for (rel, figs) in [
-        (
-            "sled/sledout.aou",
-            vec![
+    let views = ["initial-side", "initial-front", "initial-top"];
+    let expected = |rel: &str| -> Vec<&'static str> {
+        match rel {
+            "sled/sledout.aou" => vec![
                 "pulse-1",
-                "planes",
                 "f1-13",
                 "rate-21",
                 "combined-13_-20_-21_0",
@@ -198,27 +200,49 @@ fn every_corpus_file_reports() {
                 "fingerprint-21",
                 "rod-amplification",
             ],
-        ),
-        (
-            "2657/2657_4.aou",
-            vec![
+            "2657/2657_4.aou" => vec![
                 "pulse-1",
-                "planes",
                 "f1-7",
                 "f1-4",
                 "reconstruction-u31-1",
                 "reconstruction-u31-2",
                 "rate-vs-deflection-u31-1",
+                "joint-force-u27",
                 "convergence",
             ],
-        ),
-        ("2589/2589_10.aou", vec!["pulse-1", "planes"]),
-        ("2496/2496_2.aou", vec!["pulse-1", "planes", "convergence"]),
-    ] {
+            "2496/2496_2.aou" => vec!["pulse-1", "convergence"],
+            _ => vec!["pulse-1"],
+        }
+    };
+    // Every .aou of the corpus, walked.
+    let mut rels = Vec::new();
+    for e in std::fs::read_dir(&c).unwrap().flatten() {
+        if e.path().is_dir() {
+            for g in std::fs::read_dir(e.path()).unwrap().flatten() {
+                let p = g.path();
+                if p.extension().is_some_and(|x| x == "aou") {
+                    rels.push(p.strip_prefix(&c).unwrap().to_string_lossy().into_owned());
+                }
+            }
+        }
+    }
+    rels.sort();
+    assert!(rels.len() >= 5, "{rels:?}");
+    for rel in rels {
+        let rel = rel.as_str();
+        let mut figs = expected(rel);
+        figs.extend(views);
         let out = d.join(rel.replace('/', "_"));
         let (code, _, err) = report(&[c.join(rel).to_str().unwrap(), "-o", out.to_str().unwrap()]);
         assert_eq!(code, 0, "{rel}: {err}");
         let html = check_report(&out, &figs);
+        // The rod model is drawn only for a seated occupant against a seat
+        // back (the sled); elsewhere the page says why it is absent.
+        let rod = out.join("figures/rod-shear-vs-dv.svg").is_file();
+        assert_eq!(rod, rel.starts_with("sled"), "{rel}: rod figures");
+        if !rod {
+            assert!(html.contains("Not drawn for this case: "), "{rel}: reason for no rod model");
+        }
         if rel.starts_with("2657") {
             assert!(
                 html.contains("Cited lines of 2657_4.t31"),

@@ -49,7 +49,11 @@ pub struct Reconstruction {
     /// Largest error on the loading branch of the inferred-peaks estimate.
     pub max_error_loading_inferred: f64,
     pub samples_compared: usize,
-    pub rating: Rating,
+    /// ISO/TS 18571 over the compared samples; `None` when there are none
+    /// (a contact that never closed has nothing to rate).
+    pub rating: Option<Rating>,
+    /// The same over every printed row, open rows included (for reference).
+    pub rating_all_rows: Rating,
 }
 
 /// Inputs the history needs to infer unprinted peaks: the printed force and
@@ -250,8 +254,23 @@ pub fn reconstruct(
             0.0
         }
     };
+    // The rating over the samples it compares (either force non-zero): the
+    // rows where the contact is open carry no information about the law and
+    // would inflate the agreement.
+    let (rc, rp): (Vec<f64>, Vec<f64>) = (0..n)
+        .filter_map(|k| {
+            let (p, r) = (printed.get(k).copied()?, mid.get(k).copied()?);
+            (p != 0.0 || r != 0.0).then_some((r, p))
+        })
+        .unzip();
+    let rating = if count > 0 {
+        Some(iso18571::rate(&rc, &rp))
+    } else {
+        None
+    };
     Reconstruction {
-        rating: iso18571::rate(&mid, printed),
+        rating,
+        rating_all_rows: iso18571::rate(&mid, printed),
         reconstructed: mid,
         lower,
         upper,

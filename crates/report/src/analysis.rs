@@ -37,6 +37,10 @@ pub struct Analysis {
     pub file: AouFile,
     pub checklist: Checklist,
     pub sweep: Option<CaseSweep>,
+    /// How the crash is delivered (the case summary's line).
+    pub delivery: atb_checks::case_kind::Delivery,
+    /// Why there is no sweep, when there is none (said in the report).
+    pub sweep_absent: Option<String>,
     pub reconstructions: Vec<ContactRecon>,
 }
 
@@ -54,17 +58,25 @@ pub fn analyse(file: AouFile, source: &[u8], name: &str, opts: &Options) -> Anal
         .collect();
     let checklist = atb_checks::audit(&file, opts);
     let reconstructions = reconstructions(&file);
-    let sweep = if is_in_lb_s(&file) {
-        case_sweep(&file, opts)
+    let conv = atb_checks::units::Conv::new(&file.header.units);
+    let fit = if !is_in_lb_s(&file) {
+        Err("the rod model works in inches, pounds and seconds, and this file uses other units".to_string())
     } else {
-        None
+        atb_checks::case_model::rod_model_fit(&file, &opts.thresholds, &conv)
+    };
+    let delivery = atb_checks::case_kind::delivery(&file, &conv);
+    let (sweep, sweep_absent) = match fit {
+        Ok(()) => (case_sweep(&file, opts), None),
+        Err(why) => (None, Some(why)),
     };
     Analysis {
         name: name.to_string(),
         source_lines,
         file,
         checklist,
+        delivery,
         sweep,
+        sweep_absent,
         reconstructions,
     }
 }

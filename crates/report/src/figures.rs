@@ -12,6 +12,8 @@ use plotters::prelude::*;
 
 use crate::analysis::Analysis;
 
+mod initial;
+
 /// One figure: SVG text and the data behind it.
 pub struct Figure {
     /// File stem, e.g. `pulse`, `f1-13`.
@@ -172,7 +174,7 @@ fn units(f: &AouFile) -> (String, String, String) {
 pub fn all(a: &Analysis) -> Vec<Figure> {
     let mut v = Vec::new();
     v.extend(pulse(a));
-    v.extend(planes(a));
+    v.extend(initial::figures(a));
     v.extend(force_deflection(a));
     v.extend(rate_functions(a));
     v.extend(combined_law(a));
@@ -298,108 +300,6 @@ fn pulse(a: &Analysis) -> Vec<Figure> {
         });
     }
     out
-}
-
-fn planes(a: &Analysis) -> Vec<Figure> {
-    let f = &a.file;
-    if f.planes.is_empty() {
-        return vec![];
-    }
-    let (l, _, _) = units(f);
-    let mut xs = Vec::new();
-    let mut zs = Vec::new();
-    for p in &f.planes {
-        for q in p.points {
-            xs.push(q[0]);
-            zs.push(q[2]);
-        }
-    }
-    for g in &f.initial_conditions.positions {
-        xs.push(g.position[0]);
-        zs.push(g.position[2]);
-    }
-    let s = svg(W, H + 100, |root| {
-        // z points down in ATB: plot −z upward so the picture stands upright.
-        let mut c = chart(
-            &root,
-            Some("Contact planes, side view (x–z)"),
-            span(xs.iter().copied()),
-            span(zs.iter().map(|z| -z)),
-            &format!("x ({l})"),
-            &format!("−z, up ({l})"),
-        )?;
-        for (i, p) in f.planes.iter().enumerate() {
-            let [p1, p2, p3] = p.points;
-            let p4 = [
-                p2[0] + p3[0] - p1[0],
-                p2[1] + p3[1] - p1[1],
-                p2[2] + p3[2] - p1[2],
-            ];
-            let poly = [p1, p2, p4, p3, p1].map(|q| (q[0], -q[2]));
-            c.draw_series(LineSeries::new(poly, colour(i).stroke_width(2)))?
-                .label(format!("{} {}", p.number, p.name))
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour(i)));
-            let (n, _) = atb_checks::checks::geometry_planes::normal_area(&p.points);
-            let cx = (p1[0] + p2[0] + p3[0] + p4[0]) / 4.0;
-            let cz = (p1[2] + p2[2] + p3[2] + p4[2]) / 4.0;
-            let len = 4.0;
-            c.draw_series(LineSeries::new(
-                vec![(cx, -cz), (cx + len * n[0], -(cz + len * n[2]))],
-                colour(i).stroke_width(1),
-            ))?;
-            c.draw_series(std::iter::once(Circle::new(
-                (cx + len * n[0], -(cz + len * n[2])),
-                3,
-                colour(i).filled(),
-            )))?;
-            c.draw_series(std::iter::once(Text::new(
-                format!("{}", p.number),
-                (cx, -cz),
-                (FONT, 12),
-            )))?;
-        }
-        c.draw_series(
-            f.initial_conditions
-                .positions
-                .iter()
-                .map(|g| Circle::new((g.position[0], -g.position[2]), 2, BLACK.filled())),
-        )?;
-        legend(&mut c, SeriesLabelPosition::UpperRight)?;
-        Ok(())
-    });
-    let mut csv = csv_header(&[
-        "plane".into(),
-        "name".into(),
-        format!("P1 x ({l})"),
-        format!("P1 z ({l})"),
-        format!("P2 x ({l})"),
-        format!("P2 z ({l})"),
-        format!("P3 x ({l})"),
-        format!("P3 z ({l})"),
-    ]) + "\n";
-    for p in &f.planes {
-        csv += &format!(
-            "{},{},{}\n",
-            p.number,
-            csv_header(&[p.name.clone()]),
-            csv_row(&[
-                p.points[0][0],
-                p.points[0][2],
-                p.points[1][0],
-                p.points[1][2],
-                p.points[2][0],
-                p.points[2][2]
-            ])
-        );
-    }
-    vec![Figure {
-        id: "planes".into(),
-        section: "geometry.planes".into(),
-        title: "Contact planes in the x–z (side) plane".into(),
-        caption: "Each plane is the parallelogram P1, P2, P2+P3−P1, P3 projected on x–z (z is down in ATB, so −z is drawn upward); the short line with a dot is the normal (P2−P1)×(P3−P1), which must point toward the occupant (black dots: initial segment positions). Look for planes on the wrong side, duplicated planes and normals pointing away.".into(),
-        svg: s,
-        csv,
-    }]
 }
 
 /// Functions used in a given slot role by any contact.
@@ -756,12 +656,17 @@ fn time_history_figures(a: &Analysis) -> Vec<Figure> {
             section: "reconstruct.contact_force".into(),
             title: format!("Reconstructed vs printed contact force, {}", r.label),
             caption: format!(
-                "ATB's printed normal force and the force the case's functions give for the printed deflection (hysteresis carried along). Grey: the range of forces the deflection's 0.001 rounding allows. RMS error {:.2} {force} ({:.1} % of peak); beyond the rounding band {:.2} {force}; ISO/TS 18571 {:.3} ({}).",
+                "ATB's printed normal force and the force the case's functions give for the printed deflection (hysteresis carried along). Grey: the range of forces the deflection's 0.001 rounding allows. RMS error {:.2} {force} ({:.1} % of peak); beyond the rounding band {:.2} {force}; {}.",
                 r.result.rms_error,
                 r.result.rms_fraction * 100.0,
                 r.result.rms_error_beyond_rounding,
-                r.result.rating.overall,
-                r.result.rating.grade
+                match &r.result.rating {
+                    Some(x) => format!(
+                        "ISO/TS 18571 {:.3} ({}) over the {} samples where either force is non-zero",
+                        x.overall, x.grade, r.result.samples_compared
+                    ),
+                    None => "no sample to rate".to_string(),
+                }
             ),
             svg: s2,
             csv: csv2,

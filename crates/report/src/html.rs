@@ -125,6 +125,7 @@ pub fn page(a: &Analysis, figures: &[Figure]) -> String {
                         @for b in &f.bodies.list {
                             tr { th { "body " (b.number) } td { (b.name) ": " (b.segment_range()) ", " (atb_checks::checklist::fmt_num(b.weight)) " " (u.mass) @if f.bodies.subject() == Some(b) { " — the subject" } " " (src_link(a, b.span)) } }
                         }
+                        tr { th { "crash delivery" } td { (a.delivery.line) " " (src_link(a, atb_checks::case_kind::first_span(&a.delivery))) } }
                         @for v in &f.vehicles {
                             tr { th { "vehicle" } td { (v.title) " (" (format!("{:?}", v.kind).to_lowercase()) ") " (src_link(a, v.span)) } }
                         }
@@ -148,7 +149,7 @@ pub fn page(a: &Analysis, figures: &[Figure]) -> String {
                         p { (i.summary) }
                         p class="rationale" { (i.rationale) }
                         @for fig in figures.iter().filter(|fg| fg.section == i.id) { (figure(fig)) }
-                        @if i.findings.len() > 1 {
+                        @if !i.findings.is_empty() {
                             table {
                                 tr { th { "status" } th { "subject" } th { "finding" } }
                                 @for fd in &i.findings { tr { td { (badge(fd.status)) } td { (fd.subject) } td { (fd.summary) } } }
@@ -181,7 +182,7 @@ pub fn page(a: &Analysis, figures: &[Figure]) -> String {
                             }
                             @for fig in figures.iter().filter(|fg| fg.section == "rod_model") { (figure(fig)) }
                         }
-                        None => { p { "Not run: the rod model works in inches, pounds and seconds, and this file uses other units." } }
+                        None => { p { "Not drawn for this case: " (a.sweep_absent.clone().unwrap_or_default()) "." } }
                     }
                 }
                 section class="topic" id="thresholds" {

@@ -9,8 +9,28 @@ use atb_checks::Status;
 use crate::analysis::Analysis;
 use crate::figures::Figure;
 
-fn cell(s: &str) -> String {
-    s.replace('|', "\\|").replace('\n', " ")
+/// Text from the file (or derived from it) made inert in Markdown: every
+/// character that can open markup is backslash-escaped, `<`, `>` and `&`
+/// become entities (Markdown renderers pass inline HTML through, and the
+/// other side's file is untrusted input), and line breaks become blanks so a
+/// value cannot start a heading or a list.
+pub fn cell(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 8);
+    for c in s.chars() {
+        match c {
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '&' => out.push_str("&amp;"),
+            '\\' | '`' | '*' | '_' | '{' | '}' | '[' | ']' | '(' | ')' | '#' | '+' | '!' | '|'
+            | '~' | '"' | '=' => {
+                out.push('\\');
+                out.push(c);
+            }
+            '\n' | '\r' => out.push(' '),
+            _ => out.push(c),
+        }
+    }
+    out
 }
 
 /// A figure in Markdown: the SVG, its title and caption, where its data are.
@@ -54,8 +74,13 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
     let _ = writeln!(
         s,
         "- units: length {}, force {}, time {} (page {}, line {})",
-        h.units.length, h.units.mass, h.units.time, h.units_span.page, h.units_span.line
+        cell(&h.units.length),
+        cell(&h.units.mass),
+        cell(&h.units.time),
+        h.units_span.page,
+        h.units_span.line
     );
+    let _ = writeln!(s, "- crash delivery: {}", cell(&a.delivery.line));
     for b in &f.bodies.list {
         let _ = writeln!(
             s,
@@ -64,7 +89,7 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
             cell(&b.name),
             b.segment_range(),
             atb_checks::checklist::fmt_num(b.weight),
-            h.units.mass,
+            cell(&h.units.mass),
             if f.bodies.subject() == Some(b) { " — the subject" } else { "" },
             b.span.page,
             b.span.line
@@ -102,6 +127,19 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
         for fig in figures.iter().filter(|fg| fg.section == i.id) {
             md_figure(&mut s, fig);
         }
+        if !i.findings.is_empty() {
+            let _ = writeln!(s, "| status | subject | finding |\n|---|---|---|");
+            for fd in &i.findings {
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {} |",
+                    fd.status.as_str(),
+                    cell(&fd.subject),
+                    cell(&fd.summary)
+                );
+            }
+            let _ = writeln!(s);
+        }
         if !i.evidence.is_empty() {
             let _ = writeln!(
                 s,
@@ -114,12 +152,15 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
                     cell(&e.label),
                     cell(&e.value.to_string()),
                     cell(&e.unit),
-                    a.file.cite(e.span)
+                    cell(&a.file.cite(e.span))
                 );
             }
         }
     }
     let _ = writeln!(s, "\n## The rigid-rod model\n");
+    if let Some(why) = &a.sweep_absent {
+        let _ = writeln!(s, "Not drawn for this case: {}.\n", cell(why));
+    }
     for fig in figures.iter().filter(|fg| fg.section == "rod_model") {
         md_figure(&mut s, fig);
     }
@@ -140,6 +181,19 @@ pub fn checklist(a: &Analysis) -> String {
         let _ = writeln!(s, "- **Status:** {}", i.status.as_str());
         let _ = writeln!(s, "- **What was checked:** {}", cell(&i.rationale));
         let _ = writeln!(s, "- **Finding:** {}", cell(&i.summary));
+        if i.findings.len() > 1 {
+            let _ = writeln!(s, "- **Findings:**\n");
+            for fd in &i.findings {
+                let _ = writeln!(
+                    s,
+                    "  - {}: {}: {}",
+                    fd.status.as_str(),
+                    cell(&fd.subject),
+                    cell(&fd.summary)
+                );
+            }
+            let _ = writeln!(s);
+        }
         if !i.evidence.is_empty() {
             let _ = writeln!(s, "- **Evidence:**\n");
             let _ = writeln!(
@@ -153,7 +207,7 @@ pub fn checklist(a: &Analysis) -> String {
                     cell(&e.label),
                     cell(&e.value.to_string()),
                     cell(&e.unit),
-                    a.file.cite(e.span)
+                    cell(&a.file.cite(e.span))
                 );
             }
             if i.evidence.len() > 60 {

@@ -121,6 +121,16 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             len_u,
             f1.d_span,
         ));
+        if let Some((text, span)) = &v.never_closed {
+            ev.push(Evidence::text("printed history", text.as_str(), *span));
+            item.add(Finding {
+                subject: v.label.clone(),
+                status: Status::NotApplicable,
+                summary: format!("{text}: no deflection range to judge its stiffness in"),
+                evidence: ev,
+            });
+            continue;
+        }
         let default_range = t.stiffness_default_range_in / c.length_to_in;
         let (range, how) = match v.reached {
             Some((r, span)) if r > 0.0 => {

@@ -22,13 +22,6 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
     );
     let lib = library();
     let f = ctx.file;
-    let used = |n: i64| {
-        f.plane_contacts
-            .iter()
-            .map(|c| c.functions)
-            .chain(f.segment_contacts.iter().map(|c| c.functions))
-            .any(|fs| fs.iter().any(|m| m.abs() == n))
-    };
     for g in &f.functions {
         let Some((m, l)) = best_match(g, &lib) else {
             continue;
@@ -44,7 +37,8 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                 Status::Info,
             ),
         };
-        let status = if used(g.number) { status } else { Status::Info };
+        let users = super::function_users(f, g.number);
+        let status = if users.is_empty() { Status::Info } else { status };
         let mut ev = vec![
             Evidence::text("case function", fname(g), g.span),
             Evidence::text(
@@ -65,17 +59,19 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         if let Match::Scaled(k) = m {
             ev.push(Evidence::num("scale factor", k, "", g.d_span));
         }
-        ev.push(Evidence::text(
-            "used by a contact",
-            if used(g.number) { "yes" } else { "no" },
-            g.span,
-        ));
+        for u in users.iter().take(5) {
+            ev.push(Evidence::text("used by", u.label.as_str(), u.span));
+        }
+        if users.is_empty() {
+            ev.push(Evidence::text("used by", "no card of this run", g.span));
+        }
         let summary = format!(
-            "{} is {what} function {} {:?} of the {}",
+            "{} is {what} function {} {:?} of the {} ({})",
             fname(g),
             l.number,
             l.title,
-            l.example
+            l.example,
+            super::users_text(&users)
         );
         item.add(Finding {
             subject: fname(g),

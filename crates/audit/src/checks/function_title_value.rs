@@ -113,15 +113,30 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         if compared == 0 {
             continue;
         }
+        let users = super::function_users(ctx.file, g.number);
+        for u in users.iter().take(5) {
+            ev.push(Evidence::text("used by", u.label.as_str(), u.span));
+        }
         let status = if bad.is_empty() {
             Status::Pass
+        } else if users.is_empty() {
+            // A contradiction on a function the run never evaluates misleads
+            // only the reader of the deck: say so, do not warn.
+            Status::Info
         } else {
             Status::Warn
         };
         let summary = if bad.is_empty() {
-            format!("{}: title agrees with the values", fname(g))
+            format!("{}: title agrees with the values ({})", fname(g), super::users_text(&users))
+        } else if users.is_empty() {
+            format!(
+                "{}: {}; not used by this run (no contact, belt or applied-force card names function {})",
+                fname(g),
+                bad.join("; "),
+                g.number
+            )
         } else {
-            format!("{}: {}", fname(g), bad.join("; "))
+            format!("{}: {} ({})", fname(g), bad.join("; "), super::users_text(&users))
         };
         item.add(Finding {
             subject: fname(g),
@@ -136,11 +151,18 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         let bad: Vec<String> = item
             .findings
             .iter()
-            .filter(|f| f.status == Status::Warn)
+            .filter(|f| f.status != Status::Pass)
             .map(|f| f.summary.clone())
             .collect();
+        let agree = item.findings.iter().filter(|f| f.status == Status::Pass).count();
+        let warned = item.findings.iter().any(|f| f.status == Status::Warn);
         if bad.is_empty() {
             format!("{} titles state values; all agree", item.findings.len())
+        } else if !warned {
+            format!(
+                "{agree} title(s) of functions the run uses agree with their values; {}",
+                bad.join("; ")
+            )
         } else {
             bad.join("; ")
         }

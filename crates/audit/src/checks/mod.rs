@@ -10,6 +10,7 @@ pub mod contact_stiffness;
 pub mod function_example_fingerprint;
 pub mod function_rate_factor_shape;
 pub mod function_title_value;
+pub mod geometry_initial_contact;
 pub mod geometry_planes;
 pub mod integration_convergence;
 pub mod joint_lumbar_shear;
@@ -20,7 +21,7 @@ pub mod subject_summary;
 
 pub type Check = fn(&Ctx<'_>) -> Item;
 
-pub const ALL: [Check; 12] = [
+pub const ALL: [Check; 13] = [
     subject_summary::check,
     pulse_delta_v::check,
     contact_stiffness::check,
@@ -31,6 +32,7 @@ pub const ALL: [Check; 12] = [
     integration_convergence::check,
     run_completed::check,
     geometry_planes::check,
+    geometry_initial_contact::check,
     joint_lumbar_shear::check,
     reconstruct_contact_force::check,
 ];
@@ -45,6 +47,9 @@ pub struct ContactView<'a> {
     pub span: Span,
     /// Largest deflection the run printed for this contact, with its row.
     pub reached: Option<(f64, Span)>,
+    /// The printed history shows the contact never closed: the sentence
+    /// saying so, with the closest approach.
+    pub never_closed: Option<(String, Span)>,
     pub f1: Option<&'a ForceFunction>,
 }
 
@@ -65,6 +70,12 @@ pub fn contacts<'a>(ctx: &Ctx<'a>) -> Vec<ContactView<'a>> {
             functions: c.functions,
             span: c.span,
             reached: reached_deflection(f, k),
+            never_closed: printed_plane_contact(f, k)
+                .filter(|p| p.never_closed())
+                .map(|p| {
+                    let span = p.closest_approach().map(|c| c.2).unwrap_or(p.series.source.span);
+                    (p.never_closed_text(&f.header.units.length), span)
+                }),
             f1: f.function(c.functions[0]).filter(|_| c.functions[0] > 0),
         });
     }
@@ -81,34 +92,173 @@ pub fn contacts<'a>(ctx: &Ctx<'a>) -> Vec<ContactView<'a>> {
             functions: c.functions,
             span: c.span,
             reached: None,
+            never_closed: None,
             f1: f.function(c.functions[0]).filter(|_| c.functions[0] > 0),
         });
     }
     out
 }
 
-/// Largest printed deflection of plane contact `k` in its time history.
-fn reached_deflection(f: &AouFile, k: usize) -> Option<(f64, Span)> {
-    let mut best: Option<(f64, Span)> = None;
+/// A plane contact's printed time history: the series and the item index
+/// of the contact's column group.
+pub struct PrintedPlaneContact<'a> {
+    pub series: &'a atb_aou::TimeSeries,
+    pub item: usize,
+    pub deflection: &'a [f64],
+    pub normal: &'a [f64],
+}
+
+impl PrintedPlaneContact<'_> {
+    /// Span of row `r` (the series' first page when out of range).
+    pub fn row(&self, r: usize) -> Span {
+        self.series.rows.get(r).copied().unwrap_or(self.series.source.span)
+    }
+    pub fn time(&self, r: usize) -> f64 {
+        self.series.time_ms.get(r).copied().unwrap_or(f64::NAN)
+    }
+    /// Rows where the printed normal force is non-zero.
+    pub fn closed_rows(&self) -> usize {
+        self.normal.iter().filter(|x| **x != 0.0).count()
+    }
+
+    /// True when the contact never carried force and never penetrated.
+    pub fn never_closed(&self) -> bool {
+        self.closed_rows() == 0 && self.deflection.iter().all(|d| *d <= 0.0)
+    }
+
+    /// The smallest clearance the printed deflection shows (−max deflection),
+    /// its time (ms) and row.
+    pub fn closest_approach(&self) -> Option<(f64, f64, Span)> {
+        let (r, d) = self
+            .deflection
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))?;
+        Some((-d, self.time(r), self.row(r)))
+    }
+
+    /// `never closed: closest approach 0.42 in at 95 ms` (printed deflection).
+    pub fn never_closed_text(&self, unit: &str) -> String {
+        match self.closest_approach() {
+            Some((gap, t, _)) => format!(
+                "never closed: every printed force is 0; closest approach {} {unit} at {} ms (printed deflection)",
+                crate::checklist::fmt_num(gap),
+                crate::checklist::fmt_num(t)
+            ),
+            None => "never closed: no printed row".into(),
+        }
+    }
+}
+
+/// The printed history of plane contact `k` (index into `plane_contacts`).
+pub fn printed_plane_contact(f: &AouFile, k: usize) -> Option<PrintedPlaneContact<'_>> {
     for s in &f.time_histories {
         for (i, item) in s.items.iter().enumerate() {
-            if let SeriesItem::PlaneContact {
-                contact: Some(c), ..
-            } = item
-            {
+            if let SeriesItem::PlaneContact { contact: Some(c), .. } = item {
                 if *c == k {
-                    if let Some(col) = s.series(i, "Deflection") {
-                        for (r, v) in col.iter().enumerate() {
-                            if best.is_none_or(|(b, _)| *v > b) {
-                                best = Some((*v, s.rows.get(r).copied().unwrap_or(s.source.span)));
-                            }
-                        }
+                    if let (Some(d), Some(n)) = (s.series(i, "Deflection"), s.series(i, "Normal Force")) {
+                        return Some(PrintedPlaneContact {
+                            series: s,
+                            item: i,
+                            deflection: d,
+                            normal: n,
+                        });
                     }
                 }
             }
         }
     }
-    best
+    None
+}
+
+/// Largest printed deflection of plane contact `k` in its time history.
+fn reached_deflection(f: &AouFile, k: usize) -> Option<(f64, Span)> {
+    let p = printed_plane_contact(f, k)?;
+    let (r, v) = p
+        .deflection
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))?;
+    Some((*v, p.row(r)))
+}
+
+/// A card that names a function.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FunctionUse {
+    /// `F.1 plane 2 BACK PANEL vs segment 3 UT, slot 1 (F1)`
+    pub label: String,
+    pub span: Span,
+}
+
+/// Every card of the run that names function `n`: plane and segment
+/// contacts (slots 1–5), harness belts, applied forces. A function no card
+/// names is never evaluated by the run.
+pub fn function_users(f: &AouFile, n: i64) -> Vec<FunctionUse> {
+    const SLOT: [&str; 5] = ["F1/force-deflection", "spike or F2", "R or F3", "G or F4", "friction"];
+    let mut out = Vec::new();
+    for c in &f.plane_contacts {
+        for (k, m) in c.functions.iter().enumerate() {
+            if m.abs() == n && *m != 0 {
+                out.push(FunctionUse {
+                    label: format!(
+                        "F.1 plane {} vs segment {} {}, slot {} ({})",
+                        c.plane,
+                        c.contact_segment,
+                        f.segment_name(c.contact_segment).unwrap_or_default(),
+                        k + 1,
+                        SLOT.get(k).copied().unwrap_or("")
+                    ),
+                    span: c.span,
+                });
+            }
+        }
+    }
+    for c in &f.segment_contacts {
+        for (k, m) in c.functions.iter().enumerate() {
+            if m.abs() == n && *m != 0 {
+                out.push(FunctionUse {
+                    label: format!(
+                        "F.3 segment {} vs segment {}, slot {} ({})",
+                        c.segment,
+                        c.contact_segment,
+                        k + 1,
+                        SLOT.get(k).copied().unwrap_or("")
+                    ),
+                    span: c.span,
+                });
+            }
+        }
+    }
+    if let Some(h) = &f.harness {
+        for b in &h.belts {
+            let in_points = b
+                .points
+                .iter()
+                .any(|row| row.iter().rev().take(5).any(|m| m.abs() == n && *m != 0));
+            if b.functions.iter().any(|m| m.abs() == n && *m != 0) || in_points {
+                out.push(FunctionUse {
+                    label: format!("F.8 harness {} belt {}", b.harness, b.belt),
+                    span: b.span,
+                });
+            }
+        }
+    }
+    for a in f.applied_forces.iter().filter(|a| a.function == n) {
+        out.push(FunctionUse {
+            label: format!("D.9 applied force on segment {}", a.segment),
+            span: a.span,
+        });
+    }
+    out
+}
+
+/// `used by F.1 plane 2 … (and 3 more)`, or `not used by this run`.
+pub fn users_text(users: &[FunctionUse]) -> String {
+    match users {
+        [] => "not used by this run".into(),
+        [one] => format!("used by {}", one.label),
+        [first, rest @ ..] => format!("used by {} and {} more card(s)", first.label, rest.len()),
+    }
 }
 
 /// `function 13 "STIFF SURFACES"`

@@ -23,11 +23,32 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
          precision passes, within 5 % of the peak warns, beyond fails.",
     );
     let force_u = &f.header.units.mass;
+    let len_u = &f.header.units.length;
     for (pc, r) in crate::case_model::reconstruct_printed_contacts(f) {
         let Some(c) = f.plane_contacts.get(pc.contact) else {
             continue;
         };
         let subject = format!("{} (unit {})", pc.label, pc.unit);
+        let src = pc.source;
+        if let Some(p) = super::printed_plane_contact(f, pc.contact).filter(|p| p.never_closed()) {
+            let (gap, t, span) = p.closest_approach().unwrap_or((f64::NAN, f64::NAN, src));
+            item.add(Finding {
+                subject,
+                status: Status::NotApplicable,
+                summary: format!(
+                    "{}; nothing to reconstruct",
+                    p.never_closed_text(len_u)
+                ),
+                evidence: vec![
+                    Evidence::text("F.1 card", format!("functions {:?}", c.functions), c.span),
+                    Evidence::num("printed rows", p.deflection.len() as f64, "", src),
+                    Evidence::num("rows with a non-zero printed force", 0.0, "", src),
+                    Evidence::num("smallest printed clearance", gap, len_u.as_str(), span),
+                    Evidence::num("time of the smallest clearance", t, "ms", span),
+                ],
+            });
+            continue;
+        }
         let kpeak = pc
             .printed
             .iter()
@@ -37,9 +58,9 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                 |b, (j, v)| if v.abs() > b.1 { (j, v.abs()) } else { b },
             )
             .0;
-        let src = pc.source;
         let span = pc.rows.get(kpeak).copied().unwrap_or(src);
-        let ev = vec![
+        let n = r.samples_compared;
+        let mut ev = vec![
             Evidence::text("F.1 card", format!("functions {:?}", c.functions), c.span),
             Evidence::num(
                 "peak printed normal force",
@@ -47,9 +68,10 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                 force_u.as_str(),
                 span,
             ),
+            Evidence::num("printed rows", pc.printed.len() as f64, "", src),
             Evidence::num(
                 "samples compared (either force non-zero)",
-                r.samples_compared as f64,
+                n as f64,
                 "",
                 src,
             ),
@@ -90,9 +112,29 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                 force_u.as_str(),
                 src,
             ),
-            Evidence::num("ISO/TS 18571 rating", r.rating.overall, "", src),
-            Evidence::text("ISO/TS 18571 grade", r.rating.grade, src),
         ];
+        let Some(rating) = r.rating.as_ref().filter(|_| n > 0) else {
+            item.add(Finding {
+                subject,
+                status: Status::NotApplicable,
+                summary: "no sample where either force is non-zero: nothing to compare".into(),
+                evidence: ev,
+            });
+            continue;
+        };
+        ev.push(Evidence::num(
+            format!("ISO/TS 18571 rating over the {n} compared samples"),
+            rating.overall,
+            "",
+            src,
+        ));
+        ev.push(Evidence::text("ISO/TS 18571 grade", rating.grade, src));
+        ev.push(Evidence::num(
+            format!("ISO/TS 18571 rating over all {} printed rows (for reference)", pc.printed.len()),
+            r.rating_all_rows.overall,
+            "",
+            src,
+        ));
         let status = if r.max_error_beyond_rounding <= 0.01 {
             Status::Pass
         } else if r.rms_fraction_beyond_rounding <= 0.05 {
@@ -101,14 +143,15 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             Status::Fail
         };
         let summary = format!(
-            "RMS error {} {force_u} ({} % of the {} {force_u} peak), {} {force_u} beyond the deflection rounding ({} %); ISO/TS 18571 {} ({})",
+            "RMS error {} {force_u} ({} % of the {} {force_u} peak), {} {force_u} beyond the deflection rounding ({} %); ISO/TS 18571 {} ({}) over {n} samples (of {} rows, either force non-zero)",
             fmt_num(r.rms_error),
             fmt_num(r.rms_fraction * 100.0),
             fmt_num(r.peak_printed),
             fmt_num(r.rms_error_beyond_rounding),
             fmt_num(r.rms_fraction_beyond_rounding * 100.0),
-            fmt_num(r.rating.overall),
-            r.rating.grade
+            format!("{:.3}", rating.overall),
+            rating.grade,
+            pc.printed.len()
         );
         item.add(Finding {
             subject,
@@ -117,14 +160,24 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             evidence: ev,
         });
     }
+    let short: Vec<String> = crate::case_model::reconstruct_printed_contacts(f)
+        .iter()
+        .map(|(pc, r)| match &r.rating {
+            Some(x) if r.samples_compared > 0 => format!(
+                "{} {:.3} ({}) over {} samples, {} {force_u} beyond rounding",
+                pc.label.trim_start_matches("panel "),
+                x.overall,
+                x.grade,
+                r.samples_compared,
+                fmt_num(r.rms_error_beyond_rounding)
+            ),
+            _ => format!("{} never closed", pc.label.trim_start_matches("panel ")),
+        })
+        .collect();
     item.summary = if item.findings.is_empty() {
         "no plane-contact force was printed (F.1 Output = 1 and the .tNN file or embedded table are needed)".into()
     } else {
-        item.findings
-            .iter()
-            .map(|f| format!("{}: {}", f.subject, f.summary))
-            .collect::<Vec<_>>()
-            .join("; ")
+        format!("ISO/TS 18571 reconstruction vs print: {}", short.join("; "))
     };
     item
 }

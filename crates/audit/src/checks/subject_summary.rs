@@ -186,10 +186,10 @@ fn subject_finding(ctx: &Ctx<'_>, b: &ArticulatedBody) -> Finding {
             let s = if rel.abs() <= tol_w { Status::Pass } else { Status::Warn };
             status = status.max(s).max(Status::Pass);
             parts.push(format!(
-                "{} lb against the stated {} ({:+.1} %)",
+                "{} lb against the stated {} ({})",
                 fmt_num(w_lb),
                 stated.weight_text.clone().unwrap_or_default(),
-                rel * 100.0
+                crate::checklist::fmt_pct(rel * 100.0)
             ));
         }
         None => parts.push(format!("{} lb; the description states no weight", fmt_num(w_lb))),
@@ -221,10 +221,10 @@ fn subject_finding(ctx: &Ctx<'_>, b: &ArticulatedBody) -> Finding {
                 let s = if rel.abs() <= tol_h { Status::Pass } else { Status::Warn };
                 status = status.max(s).max(Status::Pass);
                 parts.push(format!(
-                    "stature {} in against the stated {} ({:+.1} %)",
+                    "stature {} in against the stated {} ({})",
                     fmt_num(st_in),
                     stated.height_text.clone().unwrap_or_default(),
-                    rel * 100.0
+                    crate::checklist::fmt_pct(rel * 100.0)
                 ));
             }
             None => parts.push(format!("stature {} in", fmt_num(st_in))),
