@@ -41,6 +41,7 @@ pub mod text;
 pub mod th;
 
 pub use cards::a::{Header, Units};
+pub use atb_model as model;
 pub use atb_model::{bodies, frames, ArticulatedBody, Bodies, BodyKind, NotPrinted, VehicleSegments};
 pub use blocks::{BlockKind, BlockRow, NamedBlock};
 pub use cards::b::{Joint, Segment, SubjectCard};

@@ -119,7 +119,8 @@ pub struct Delivery {
     pub evidence: Vec<Evidence>,
 }
 
-fn norm(v: [f64; 3]) -> f64 {
+/// Magnitude of a velocity (or any 3-vector) as printed.
+pub fn norm(v: [f64; 3]) -> f64 {
     nalgebra::Vector3::from(v).norm()
 }
 

@@ -1,48 +1,10 @@
 //! Issue 4 acceptance on the real corpus files and the demo case.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)]
 
-use std::path::PathBuf;
+mod support;
+use support::{corpus, fixture};
 
 use atb_checks::{audit, Checklist, Evidence, Options, Status, Value};
-
-fn corpus() -> Option<PathBuf> {
-    let dir = std::env::var_os("ATB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/atb/corpus")
-        });
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!("NOTICE: ATB corpus not found; corpus check tests skipped");
-        None
-    }
-}
-
-/// Every `.aou` of the corpus, found by walking its folder.
-fn corpus_aou() -> Vec<PathBuf> {
-    let Some(root) = corpus() else { return Vec::new() };
-    let mut out = Vec::new();
-    let mut dirs = vec![root];
-    while let Some(d) = dirs.pop() {
-        for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                dirs.push(p);
-            } else if p.extension().is_some_and(|x| x.eq_ignore_ascii_case("aou")) {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
-}
-
-fn fixture(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures")
-        .join(name)
-}
 
 fn run(path: &std::path::Path, claimed: Option<&str>) -> Checklist {
     let file = atb_aou::read_path(path).unwrap();
@@ -219,8 +181,7 @@ fn case_2657() {
 /// Every evidence item of every checklist of every corpus file has a span.
 #[test]
 fn every_evidence_has_a_span() {
-    let mut paths = vec![fixture("rear-impact-demo.aou"), fixture("minimal.aou")];
-    paths.extend(corpus_aou());
+    let paths = support::all_aou();
     for p in paths {
         let list = run(&p, Some("8.5mph"));
         assert_eq!(list.items.len(), atb_checks::checks::ALL.len());

@@ -116,3 +116,44 @@ fn series_of_a_missing_unit_exits_2() {
     assert_eq!(code, 2);
     assert!(err.contains("units present: 21, 22"), "{err}");
 }
+
+/// `dump` and `check` agree on every count: segments, bodies, the subject.
+#[test]
+fn dump_and_check_agree_on_counts() {
+    for p in all_aou() {
+        let (code, out, err) = run_os(&["dump".as_ref(), p.as_os_str(), "--format".as_ref(), "json".as_ref()]);
+        assert_eq!(code, 0, "{}: {err}", p.display());
+        let d: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let (_, out, _) = run_os(&["check".as_ref(), p.as_os_str(), "--format".as_ref(), "json".as_ref()]);
+        let c: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let subject = c["items"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|i| i["id"] == "subject.summary")
+            .unwrap();
+        let findings = subject["findings"].as_array().unwrap();
+        let body_findings: Vec<&serde_json::Value> = findings
+            .iter()
+            .filter(|f| f["subject"].as_str().unwrap().starts_with("body "))
+            .collect();
+        let bodies = d["bodies"]["list"].as_array().unwrap();
+        assert_eq!(body_findings.len(), bodies.len(), "{}", p.display());
+        // Every segment's weight is evidence of exactly one body.
+        let weights = subject["evidence"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|e| e["label"].as_str().unwrap().contains(" weight") && e["label"].as_str().unwrap().contains("segment "))
+            .count();
+        assert_eq!(weights, d["segments"].as_array().unwrap().len(), "{}", p.display());
+        // The dump text names the same bodies and the same subject.
+        let (_, text, _) = run_os(&["dump".as_ref(), p.as_os_str()]);
+        assert!(text.contains(&format!("  bodies       {} ", bodies.len())), "{}: {text}", p.display());
+        if let Some(k) = d["bodies"]["subject"].as_u64() {
+            let name = bodies[k as usize]["name"].as_str().unwrap();
+            assert!(text.contains(&format!("{name}: ")) && text.contains("the subject"), "{}", p.display());
+            assert!(subject["summary"].as_str().unwrap().contains(&format!("subject {name}")), "{}", p.display());
+        }
+    }
+}

@@ -401,3 +401,54 @@ fn demo_renders_in_a_browser() {
     assert!(var > 100.0, "screenshot looks blank (variance {var})");
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// Text taken from the file is inert in the Markdown files, as in the HTML:
+/// a doctored demo whose plane name, function title and run description hold
+/// HTML and Markdown gives Markdown in which none of it acts as markup.
+#[test]
+fn markdown_escapes_file_text() {
+    let d = support::tmp("atb-report-test", "md-escape");
+    let text = std::fs::read_to_string(demo()).unwrap();
+    // Each replacement keeps the 20-character field width.
+    let evil = text
+        .replace("SEAT BACK           ", "<svg onload=alert(3)")
+        .replace("BACKREST GAUGE DATA ", "*bold*|`c`|<b>x</b> ")
+        .replace("WRITTEN BY ATB-AUDIT", "<svg onload=alert(3)");
+    assert!(evil.matches("<svg onload=alert(3)").count() > 5);
+    let p = d.join("doctored.aou");
+    std::fs::write(&p, evil).unwrap();
+    let out = d.join("audit");
+    let (code, _, err) = report(&[p.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    for f in ["report.md", "checklist.md"] {
+        let md = std::fs::read_to_string(out.join(f)).unwrap();
+        for raw in ["<svg", "<b>", "*bold*", "`c`", "|`", "`|", "=alert(3)"] {
+            assert!(!md.contains(raw), "{f}: raw {raw:?} acts as markup");
+        }
+        assert!(md.contains("&lt;svg onload\\=alert\\(3\\)"), "{f}: the plane name, escaped");
+        assert!(md.contains("\\*bold\\*\\|\\`c\\`\\|&lt;b&gt;x&lt;/b&gt;"), "{f}: the function title, escaped");
+    }
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(!html.contains("<svg onload"), "raw svg in the page");
+    assert!(html.contains("&lt;svg onload=alert(3)"));
+    assert_well_formed(&html);
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// The synthetic cases of kinds the corpus lacks report without the rod
+/// model, saying why, and with the t = 0 views.
+#[test]
+fn other_case_kinds_report() {
+    let d = support::tmp("atb-report-test", "kinds");
+    for name in ["struck-by-segment-car.aou", "pedestrian-moving-vehicle.aou"] {
+        let out = d.join(name);
+        let p = repo().join("fixtures").join(name);
+        let (code, _, err) = report(&[p.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+        assert_eq!(code, 0, "{name}: {err}");
+        let html = check_report(&out, &["initial-side", "initial-front", "initial-top"]);
+        assert!(!out.join("figures/rod-shear-vs-dv.svg").exists(), "{name}: no rod model");
+        assert!(html.contains("Not drawn for this case: "), "{name}");
+        assert!(html.contains("crash delivery"), "{name}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -48,7 +48,9 @@ pub fn breaks(points: &[[f64; 2]], factor: f64) -> Vec<Break> {
         .filter_map(|w| {
             let (a, b) = (w.first()?, w.get(1)?);
             let jump = a.2 > 0.0 && b.2 > factor * a.2;
-            let widen = (b.1 - b.0) > factor * (a.1 - a.0);
+            // Wider spacing matters only where the slope changes with it: a
+            // straight line sampled coarsely is not an extrapolation.
+            let widen = (b.1 - b.0) > factor * (a.1 - a.0) && (b.2 - a.2).abs() > 0.1 * a.2.abs();
             (jump || widen).then_some(Break {
                 at: b.0,
                 slope_before: a.2,

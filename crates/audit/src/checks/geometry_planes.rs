@@ -19,17 +19,11 @@
 
 use std::collections::BTreeMap;
 
-use atb_aou::frames::{normal_area as model_normal_area, place_plane, InitialFrames};
+use atb_aou::frames::{normal_area, place_plane, InitialFrames};
 use nalgebra::{Point3, Vector3};
 
 use crate::checklist::fmt_num;
 use crate::{Ctx, Evidence, Finding, Item, Status};
-
-/// Unit normal (as an array) and parallelogram area of a plane's points.
-pub fn normal_area(p: &[[f64; 3]; 3]) -> ([f64; 3], f64) {
-    let (n, a) = model_normal_area(p);
-    ([n.x, n.y, n.z], a)
-}
 
 /// A unit vector for reading: components below 1e-9 (rounding of the
 /// rotations) print as 0.
@@ -92,7 +86,7 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         item.add(group_finding(ctx, members));
     }
     for p in &f.planes {
-        let (n, area) = model_normal_area(&p.points);
+        let (n, area) = normal_area(&p.points);
         let mut ev = vec![
             Evidence::text("normal (P2−P1)×(P3−P1), unit, in the plane's frame", v3(&n), p.span),
             Evidence::num("area of the parallelogram", area, format!("{u}²"), p.point_spans[0]),

@@ -129,11 +129,15 @@ impl PrintedPlaneContact<'_> {
     /// The smallest clearance the printed deflection shows (−max deflection),
     /// its time (ms) and row.
     pub fn closest_approach(&self) -> Option<(f64, f64, Span)> {
+        // The first row of the largest deflection (ties keep the earliest).
         let (r, d) = self
             .deflection
             .iter()
             .enumerate()
-            .max_by(|a, b| a.1.total_cmp(b.1))?;
+            .fold(None, |best: Option<(usize, &f64)>, (k, d)| match best {
+                Some((_, b)) if *d <= *b => best,
+                _ => Some((k, d)),
+            })?;
         Some((-d, self.time(r), self.row(r)))
     }
 

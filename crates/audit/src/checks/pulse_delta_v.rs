@@ -21,7 +21,7 @@
 
 use atb_aou::{AouFile, Span, Vehicle, VehicleKind};
 
-use crate::case_kind::{self, carried_by, speed_text, DeliveryKind};
+use crate::case_kind::{self, carried_by, norm, speed_text, DeliveryKind};
 use crate::checklist::{fmt_2, fmt_num};
 use crate::units::{KMH_PER_M_S, MPH_PER_M_S};
 use crate::{Ctx, Evidence, Finding, Item, Status};
@@ -46,7 +46,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         let delivering = d.vehicle == Some(i);
         let (finding, dv) = vehicle(ctx, i, v, delivering);
         if delivering {
-            lead = Some(finding.summary.split("; ").take(2).collect::<Vec<_>>().join("; "));
+            // The first two clauses, and any reversal.
+            let clauses: Vec<&str> = finding.summary.split("; ").collect();
+            let mut keep: Vec<&str> = clauses.iter().take(2).copied().collect();
+            keep.extend(clauses.iter().skip(2).filter(|c| c.contains("reverses")));
+            lead = Some(keep.join("; "));
             if let Some((dv, span)) = dv {
                 if let Some(c) = claim(ctx, dv, span) {
                     item.add(c);
@@ -175,8 +179,25 @@ fn vehicle(
     }
 }
 
-fn run_end(f: &AouFile) -> f64 {
-    f.header.run_length()
+/// What every vehicle finding needs from the header: the velocity unit,
+/// milliseconds per time unit, G and the end of the run.
+struct RunUnits {
+    vel_unit: String,
+    ms: f64,
+    g: f64,
+    t_end: f64,
+}
+
+impl RunUnits {
+    fn of(f: &AouFile) -> Self {
+        let u = &f.header.units;
+        RunUnits {
+            vel_unit: format!("{}/{}", u.length, u.time),
+            ms: crate::units::time_s(&u.time).unwrap_or(1.0) * 1000.0,
+            g: f.header.g,
+            t_end: f.header.run_length(),
+        }
+    }
 }
 
 fn table(
@@ -187,10 +208,7 @@ fn table(
 ) -> (Finding, Option<(f64, Span)>) {
     let f = ctx.file;
     let u = &f.header.units;
-    let vel_unit = format!("{}/{}", u.length, u.time);
-    let ms = crate::units::time_s(&u.time).unwrap_or(1.0) * 1000.0;
-    let g = f.header.g;
-    let t_end = run_end(f);
+    let RunUnits { vel_unit, ms, g, t_end } = RunUnits::of(f);
     let acc: Vec<f64> = v.pulse.iter().map(|r| r.acc_g).collect();
     let t0 = v.pulse.first().map(|r| r.time_ms / ms).unwrap_or(0.0);
     let h = v
@@ -362,8 +380,7 @@ fn half_sine(
 ) -> (Finding, Option<(f64, Span)>) {
     let f = ctx.file;
     let u = &f.header.units;
-    let vel_unit = format!("{}/{}", u.length, u.time);
-    let t_end = run_end(f);
+    let RunUnits { vel_unit, t_end, .. } = RunUnits::of(f);
     let p = &v.params;
     // a = −AX·(VIPS·ω/2)·sin(ωt), t clamped to VTIME: within the run the
     // vehicle loses VIPS·(1 − cos(ω·min(T, VTIME)))/2.
@@ -410,7 +427,7 @@ fn velocity_at(v: &Vehicle, g: f64, ms: f64, t_ms: f64) -> Option<([f64; 3], Spa
     let dt = (t_ms - r.time_ms) / ms;
     let mut out = r.velocity;
     if dt > 0.0 {
-        for c in 0..3 {
+        for (c, o) in out.iter_mut().enumerate() {
             let a0 = r.acceleration[c];
             let a1 = match next {
                 Some(n) if n.time_ms > r.time_ms => {
@@ -418,14 +435,10 @@ fn velocity_at(v: &Vehicle, g: f64, ms: f64, t_ms: f64) -> Option<([f64; 3], Spa
                 }
                 _ => a0,
             };
-            out[c] -= g * dt * (a0 + a1) / 2.0;
+            *o -= g * dt * (a0 + a1) / 2.0;
         }
     }
     Some((out, r.span))
-}
-
-fn norm(v: [f64; 3]) -> f64 {
-    nalgebra::Vector3::from(v).norm()
 }
 
 fn history(
@@ -436,11 +449,8 @@ fn history(
     delivering: bool,
 ) -> (Finding, Option<(f64, Span)>) {
     let f = ctx.file;
-    let u = &f.header.units;
-    let vel_unit = format!("{}/{}", u.length, u.time);
-    let ms = crate::units::time_s(&u.time).unwrap_or(1.0) * 1000.0;
-    let g = f.header.g;
-    let t_end_ms = run_end(f) * ms;
+    let RunUnits { vel_unit, ms, g, t_end } = RunUnits::of(f);
+    let t_end_ms = t_end * ms;
     let (Some(first), Some((v_end, end_span))) =
         (v.linear_history.first(), velocity_at(v, g, ms, t_end_ms))
     else {
@@ -528,8 +538,13 @@ fn history(
                 "ms",
                 span,
             ));
+            ev.push(Evidence::text(
+                "reversal",
+                "the velocity changes sign under the deck's deceleration: the pulse outlasts the stop",
+                span,
+            ));
             notes.push(format!(
-                "the vehicle stops and reverses within the run (velocity {axis} changes sign by {} ms, the run ends at {} ms): the deck's deceleration outlasts the stop",
+                "it stops and reverses within the run (velocity {axis} changes sign by {} ms; the run ends at {} ms)",
                 fmt_num(t),
                 fmt_num(t_end_ms)
             ));

@@ -149,7 +149,7 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             fmt_num(r.peak_printed),
             fmt_num(r.rms_error_beyond_rounding),
             fmt_num(r.rms_fraction_beyond_rounding * 100.0),
-            format!("{:.3}", rating.overall),
+            fmt3(rating.overall),
             rating.grade,
             pc.printed.len()
         );
@@ -180,4 +180,9 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         format!("ISO/TS 18571 reconstruction vs print: {}", short.join("; "))
     };
     item
+}
+
+/// An ISO/TS 18571 rating to three decimals, as the standard reports it.
+fn fmt3(x: f64) -> String {
+    format!("{x:.3}")
 }

@@ -53,3 +53,30 @@ pub fn tmp(prefix: &str, name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).expect("temp dir");
     d
 }
+
+/// Every `.aou` of the corpus (walked) and of our synthetic case fixtures.
+pub fn all_aou() -> Vec<PathBuf> {
+    let mut out: Vec<PathBuf> = [
+        "rear-impact-demo.aou",
+        "minimal.aou",
+        "struck-by-segment-car.aou",
+        "pedestrian-moving-vehicle.aou",
+    ]
+    .iter()
+    .map(|f| repo().join("fixtures").join(f))
+    .collect();
+    if let Some(root) = corpus() {
+        let mut dirs = vec![root];
+        while let Some(d) = dirs.pop() {
+            for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
+                let p = e.path();
+                if p.is_dir() {
+                    dirs.push(p);
+                } else if p.extension().is_some_and(|x| x.eq_ignore_ascii_case("aou")) {
+                    out.push(p);
+                }
+            }
+        }
+    }
+    out
+}

@@ -261,19 +261,19 @@ fn csv(a: &Analysis, s: &Scene) -> String {
     for (n, sym, e) in &s.ellipsoids {
         out += &format!(
             "ellipsoid centre,{n},{},{}\n",
-            csv_header(&[sym.clone()]),
+            csv_header(std::slice::from_ref(sym)),
             csv_row(&[e.center.x, e.center.y, e.center.z])
         );
     }
     for (sym, p) in &s.joints {
-        out += &format!("joint,,{},{}\n", csv_header(&[sym.clone()]), csv_row(&[p.x, p.y, p.z]));
+        out += &format!("joint,,{},{}\n", csv_header(std::slice::from_ref(sym)), csv_row(&[p.x, p.y, p.z]));
     }
     for (n, name, p) in &s.planes {
         for (k, c) in p.corners.iter().enumerate() {
             out += &format!(
                 "plane corner {},{n},{},{}\n",
                 k + 1,
-                csv_header(&[name.clone()]),
+                csv_header(std::slice::from_ref(name)),
                 csv_row(&[c.x, c.y, c.z])
             );
         }
