@@ -72,7 +72,8 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         let (at0, max, first, last, at_end, end) = shape(g);
         let near0 = |v: f64| v.abs() <= t.rate_shape_near_zero * max.abs();
         let fires = max > 0.0 && near0(at0) && first <= low && near0(at_end) && end > last;
-        let ev = vec![
+        let users = super::function_users(f, n);
+        let mut ev = vec![
             Evidence::text("role", role.as_str(), g.span),
             Evidence::num(format!("value at 0 {rate_u}"), at0, "", span_near(g, 0.0)),
             Evidence::num(
@@ -92,9 +93,13 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                 span_near(g, end),
             ),
         ];
+        for u in users.iter().take(5) {
+            ev.push(Evidence::text("used by", u.label.as_str(), u.span));
+        }
         let summary = format!(
-            "{} ({role}): {} at 0 {rate_u}, {} at {}–{} {rate_u}, {} at {} {rate_u}{}",
+            "{} ({role}, {}): {} at 0 {rate_u}, {} at {}–{} {rate_u}, {} at {} {rate_u}{}",
             fname(g),
+            super::users_text(&users),
             fmt_num(at0),
             fmt_num(max),
             fmt_num(first),
