@@ -2,24 +2,11 @@
 //! share: skipping page furniture, reading `index symbol numbers...` rows,
 //! recording warnings with their spans.
 
-use serde::{Deserialize, Serialize};
-
 use crate::error::{ReadError, Result};
 use crate::fortran::{field_int, numbers};
 use crate::text::{card_tag, decode, trim, Line, Span};
 
-/// Something the reader noticed that the user should know, with its place.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Warning {
-    pub message: String,
-    pub span: Span,
-}
-
-impl std::fmt::Display for Warning {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.span, self.message)
-    }
-}
+pub use atb_model::Warning;
 
 pub(crate) struct Cursor<'a> {
     pub lines: &'a [Line<'a>],

@@ -1,13 +1,11 @@
-//! The whole file: [`AouFile`] and [`read`], which walks the pages and hands
-//! each section to the parser of its card group.
+//! [`read`]: walk the pages of a listing and hand each section to the parser
+//! of its card group; the result is an [`AouFile`].
 
 use serde::{Deserialize, Serialize};
 
 use crate::cards::a::{self, Header};
 use crate::blocks::{self, BlockKind, NamedBlock};
-use crate::cards::b::{
-    self, ConvergenceInput, Joint, JointSpring, JointViscous, Segment, SlipJointUnlock, SubjectCard,
-};
+use crate::cards::b::{self, SlipJointUnlock};
 use crate::cards::c::{self, Vehicle, VehiclePath};
 use crate::cards::d::{
     self, AdditionalEllipsoid, AppliedForce, ContactCounts, Plane, SpringDamper, Symmetry,
@@ -19,7 +17,9 @@ use crate::cursor::{Cursor, Warning};
 use crate::error::{ReadError, Result};
 use crate::run::{self, ConvergenceFailure, CpuTime, InjuryResults, RunFiles, Snapshot};
 use crate::text::{split_lines, Line, Span};
-use crate::th::{self, TablePage, TimeSeries};
+use crate::file::AouFile;
+use crate::th::{self, TablePage};
+use atb_model::Cards;
 
 /// A companion `.tNN` file announced by the run-files section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -49,226 +49,6 @@ pub struct Diagnostics {
     pub warnings: Vec<String>,
     /// The same warnings with structured spans.
     pub warning_details: Vec<Warning>,
-}
-
-/// An ATB `.aou` file read into typed structures. Field names and shapes are
-/// the JSON contract documented in `docs/model.md`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct AouFile {
-    pub header: Header,
-    /// Card B.1: title and counts.
-    pub subject: Option<SubjectCard>,
-    /// The articulated bodies the B.3 joints divide the segments into, the
-    /// human subject among them (FORMAT.md §1.2 addition).
-    pub bodies: atb_model::Bodies,
-    pub segments: Vec<Segment>,
-    pub joints: Vec<Joint>,
-    pub joint_springs: Vec<JointSpring>,
-    pub joint_viscous: Vec<JointViscous>,
-    pub convergence_inputs: Vec<ConvergenceInput>,
-    pub vehicles: Vec<Vehicle>,
-    pub vehicle_paths: Vec<VehiclePath>,
-    /// Segment numbers of the vehicles and of the ground (NVEH, NGRND).
-    pub vehicle_segments: atb_model::VehicleSegments,
-    /// Slip-joint unlock conditions (echo table read as rows).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub slip_joints: Vec<SlipJointUnlock>,
-    /// Applied force/torque functions (D.9, echo rows).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub applied_forces: Vec<AppliedForce>,
-    pub contact_counts: Option<ContactCounts>,
-    pub planes: Vec<Plane>,
-    pub ellipsoids: Vec<AdditionalEllipsoid>,
-    pub symmetry: Option<Symmetry>,
-    pub spring_dampers: Vec<SpringDamper>,
-    pub functions: Vec<ForceFunction>,
-    pub plane_contacts: Vec<PlaneContact>,
-    pub segment_contacts: Vec<SegmentContact>,
-    pub harness: Option<Harness>,
-    pub initial_conditions: InitialConditions,
-    pub time_history_requests: Vec<TimeHistoryRequest>,
-    pub run_files: Option<RunFiles>,
-    pub snapshots: Vec<Snapshot>,
-    pub injury: Vec<InjuryResults>,
-    pub cpu: Option<CpuTime>,
-    /// HBPLAY harness-belt diagnostics printed during the run.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub run_harness_play: Vec<HarnessPlay>,
-    /// Sections kept as rows: known by title but not read field by field, or
-    /// unfamiliar (see [`crate::blocks`]).
-    #[serde(default)]
-    pub blocks: Vec<NamedBlock>,
-    /// Time-history pages printed inside the `.aou` (`Page: NN.pp`), as read;
-    /// their rows are in `time_histories`.
-    #[serde(skip)]
-    pub table_pages: Vec<TablePage>,
-    /// Every time-history series: those printed inside the `.aou` and those
-    /// of the companion `.tNN` files found beside it.
-    pub time_histories: Vec<TimeSeries>,
-    /// Companion files the run announced, and whether they were found.
-    pub companions: Vec<Companion>,
-    pub diagnostics: Diagnostics,
-    pub unparsed: Vec<UnparsedBlock>,
-    /// Line number of the first line after the input echo (the run-files
-    /// section), 0 when not found.
-    pub echo_end_line: u32,
-}
-
-impl AouFile {
-    /// The series of time-history unit `unit`.
-    pub fn series(&self, unit: u32) -> Option<&TimeSeries> {
-        self.time_histories.iter().find(|s| s.unit == unit)
-    }
-
-    /// Look for the companion `.tNN` files announced by the run-files section
-    /// in `dir`, read those present, attach their series, and warn once about
-    /// those missing (a user often receives the `.aou` alone).
-    pub fn attach_companions(&mut self, dir: &std::path::Path) {
-        let Some(rf) = &self.run_files else { return };
-        let Some(base) = rf.time_history_base.clone() else {
-            return;
-        };
-        let units = rf.announced_units();
-        let span = rf.span;
-        let mut missing = Vec::new();
-        let first_new = self.time_histories.len();
-        for unit in units {
-            let name = format!("{base}.t{unit}");
-            let candidates = [name.clone(), format!("{base}.T{unit}")];
-            let found = candidates.iter().map(|n| dir.join(n)).find(|p| p.is_file());
-            match found.map(|p| std::fs::read(&p)) {
-                Some(Ok(bytes)) => {
-                    let k = u16::try_from(self.companions.len()).unwrap_or(u16::MAX);
-                    let (series, w) = th::read_time_histories(&bytes, &name);
-                    for mut s in series {
-                        s.source.span = s.source.span.in_file(k);
-                        for r in s.rows.iter_mut().chain(s.pages.iter_mut()) {
-                            *r = r.in_file(k);
-                        }
-                        if s.unit != unit {
-                            self.warn(
-                                s.source.span,
-                                format!("{name} holds unit {} (expected {unit})", s.unit),
-                            );
-                        }
-                        self.time_histories.push(s);
-                    }
-                    for x in w {
-                        self.warn(x.span.in_file(k), format!("{name}: {}", x.message));
-                    }
-                    let lines = split_lines(&bytes).iter().map(|l| l.to_text()).collect();
-                    self.companions.push(Companion {
-                        unit,
-                        file: name,
-                        found: true,
-                        lines,
-                    });
-                }
-                Some(Err(e)) => {
-                    self.warn(span, format!("{name}: cannot be read: {e}"));
-                    self.companions.push(Companion {
-                        unit,
-                        file: name,
-                        found: false,
-                        lines: Vec::new(),
-                    });
-                }
-                None => {
-                    missing.push(name.clone());
-                    self.companions.push(Companion {
-                        unit,
-                        file: name,
-                        found: false,
-                        lines: Vec::new(),
-                    });
-                }
-            }
-        }
-        if !missing.is_empty() {
-            self.warn(
-                span,
-                format!(
-                    "{} announced time-history file(s) not found beside the .aou: {}",
-                    missing.len(),
-                    missing.join(", ")
-                ),
-            );
-        }
-        crate::resolve::link_series(self, first_new);
-    }
-
-    /// Where a span points, for a reader: `page 13, line 407` in the `.aou`,
-    /// or `2657_4.t31, line 61` in a companion file.
-    pub fn cite(&self, span: Span) -> String {
-        match span.file.and_then(|k| self.companions.get(usize::from(k))) {
-            Some(c) => format!("{}, line {}", c.file, span.line),
-            None => format!("page {}, line {}", span.page, span.line),
-        }
-    }
-
-    pub(crate) fn warn(&mut self, span: Span, message: String) {
-        let w = Warning { message, span };
-        self.diagnostics.warnings.push(w.to_string());
-        self.diagnostics.warning_details.push(w);
-    }
-
-    pub fn function(&self, number: i64) -> Option<&ForceFunction> {
-        // A later definition replaces an earlier one (INPUT_FUNCTIONS).
-        self.functions.iter().rev().find(|f| f.number == number)
-    }
-
-    pub fn plane(&self, number: i64) -> Option<&Plane> {
-        self.planes.iter().find(|p| p.number == number)
-    }
-
-    pub fn segment(&self, index: i64) -> Option<&Segment> {
-        self.segments.iter().find(|s| s.index == index)
-    }
-
-    pub fn joint(&self, index: i64) -> Option<&Joint> {
-        self.joints.iter().find(|j| j.index == index)
-    }
-
-    /// Name of segment `index`: a body segment's symbol, `VEH`, `VEH1`… for
-    /// vehicle segments, `GRND` for the ground.
-    pub fn segment_name(&self, index: i64) -> Option<String> {
-        if let Some(s) = self.segment(index) {
-            return Some(s.symbol.clone());
-        }
-        if let Some(v) = self.vehicle_segments.vehicle_at(index) {
-            return Some(v.name.clone());
-        }
-        if index == self.vehicle_segments.ground {
-            return Some("GRND".into());
-        }
-        self.snapshots
-            .iter()
-            .flat_map(|s| s.tables.iter())
-            .flat_map(|t| t.rows.iter())
-            .find(|r| r.index == index)
-            .map(|r| r.symbol.clone())
-    }
-
-    /// The sum of all printed segment weights, in force units (every body:
-    /// see [`AouFile::bodies`] for the subject's own weight).
-    pub fn total_weight(&self) -> f64 {
-        self.segments
-            .iter()
-            .map(|s| s.weight)
-            .filter(|w| w.is_finite())
-            .sum()
-    }
-
-    /// Every segment, vehicle and the ground placed at t = 0.
-    pub fn initial_frames(&self) -> atb_model::frames::InitialFrames {
-        atb_model::frames::initial_frames(
-            &self.segments,
-            &self.joints,
-            &self.vehicles,
-            &self.vehicle_segments,
-            &self.initial_conditions,
-        )
-    }
 }
 
 /// Default maximum input size (256 MiB).
@@ -474,39 +254,31 @@ struct Builder {
 
 impl Builder {
     fn finish(self, header: Header, warnings: Vec<Warning>) -> AouFile {
-        let bodies = atb_model::bodies::articulate(
-            &header,
-            &self.bcards.segments,
-            &self.bcards.joints,
-            &self.vehicles,
-        );
-        let vehicle_segments =
-            atb_model::c::vehicle_segments(&self.bcards.segments, &self.vehicles);
+        let mut cards = Cards::new(header);
+        cards.subject = self.bcards.subject;
+        cards.segments = self.bcards.segments;
+        cards.joints = self.bcards.joints;
+        cards.joint_springs = self.bcards.joint_springs;
+        cards.joint_viscous = self.bcards.joint_viscous;
+        cards.convergence_inputs = self.bcards.convergence_inputs;
+        cards.slip_joints = self.bcards.slip_joints;
+        cards.vehicles = self.vehicles;
+        cards.contact_counts = self.contact_counts;
+        cards.planes = self.planes;
+        cards.ellipsoids = self.ellipsoids;
+        cards.symmetry = self.symmetry;
+        cards.spring_dampers = self.spring_dampers;
+        cards.applied_forces = self.applied_forces;
+        cards.functions = self.functions;
+        cards.plane_contacts = self.plane_contacts;
+        cards.segment_contacts = self.segment_contacts;
+        cards.harness = self.harness;
+        cards.initial_conditions = self.initial;
+        cards.time_history_requests = self.requests;
+        cards.derive();
         AouFile {
-            header,
-            subject: self.bcards.subject,
-            bodies,
-            segments: self.bcards.segments,
-            joints: self.bcards.joints,
-            joint_springs: self.bcards.joint_springs,
-            joint_viscous: self.bcards.joint_viscous,
-            convergence_inputs: self.bcards.convergence_inputs,
-            vehicles: self.vehicles,
+            cards,
             vehicle_paths: self.vehicle_paths,
-            vehicle_segments,
-            slip_joints: self.bcards.slip_joints,
-            applied_forces: self.applied_forces,
-            contact_counts: self.contact_counts,
-            planes: self.planes,
-            ellipsoids: self.ellipsoids,
-            symmetry: self.symmetry,
-            spring_dampers: self.spring_dampers,
-            functions: self.functions,
-            plane_contacts: self.plane_contacts,
-            segment_contacts: self.segment_contacts,
-            harness: self.harness,
-            initial_conditions: self.initial,
-            time_history_requests: self.requests,
             run_files: self.run_files,
             snapshots: self.snapshots,
             injury: self.injury,

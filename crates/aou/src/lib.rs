@@ -33,6 +33,7 @@ pub mod blocks;
 pub mod cards;
 mod cursor;
 pub mod document;
+pub mod file;
 pub mod error;
 pub mod fortran;
 mod resolve;
@@ -50,10 +51,12 @@ pub use cards::d::Plane;
 pub use cards::e::{ForceFunction, FunctionKind, FunctionPart};
 pub use cards::f::{slot_roles, PlaneContact, SegmentContact, SlotRole};
 pub use cursor::Warning;
+pub use atb_model::Cards;
 pub use document::{
-    read, read_named, read_named_with_limit, read_with_limit, AouFile, Companion, Diagnostics,
+    read, read_named, read_named_with_limit, read_with_limit, Companion, Diagnostics,
     UnparsedBlock, DEFAULT_MAX_INPUT,
 };
+pub use file::AouFile;
 pub use error::ReadError;
 pub use text::Span;
 pub use th::{read_time_histories, Column, Request, SeriesItem, SeriesKind, TimeSeries};

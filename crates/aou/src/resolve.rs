@@ -4,169 +4,13 @@
 //! never a failure: the user must see the file as ATB printed it.
 
 use crate::cursor::Warning;
-use crate::document::AouFile;
+use crate::file::AouFile;
 use crate::text::Span;
 
 pub(crate) fn resolve(file: &mut AouFile) {
-    let mut w: Vec<Warning> = Vec::new();
+    let mut w: Vec<Warning> = atb_model::xref::cross_check(&file.cards);
     let mut warn = |span: Span, message: String| w.push(Warning { message, span });
-
-    if let Some(b) = &file.subject {
-        if b.segment_count != file.segments.len() as i64 {
-            warn(
-                b.span,
-                format!(
-                    "B.1 states {} segments, {} are printed",
-                    b.segment_count,
-                    file.segments.len()
-                ),
-            );
-        }
-        if b.joint_count != file.joints.len() as i64 {
-            warn(
-                b.span,
-                format!(
-                    "B.1 states {} joints, {} are printed",
-                    b.joint_count,
-                    file.joints.len()
-                ),
-            );
-        }
-    }
-    if let Some(c) = &file.contact_counts {
-        if c.npl != file.planes.len() as i64 {
-            warn(
-                c.span,
-                format!(
-                    "D.1 states NPL = {}, {} planes are printed",
-                    c.npl,
-                    file.planes.len()
-                ),
-            );
-        }
-        if c.nelp != file.ellipsoids.len() as i64 {
-            warn(
-                c.span,
-                format!(
-                    "D.1 states NELP = {}, {} additional ellipsoids are printed",
-                    c.nelp,
-                    file.ellipsoids.len()
-                ),
-            );
-        }
-        if c.nsd != file.spring_dampers.len() as i64 {
-            warn(
-                c.span,
-                format!(
-                    "D.1 states NSD = {}, {} spring-dampers are printed",
-                    c.nsd,
-                    file.spring_dampers.len()
-                ),
-            );
-        }
-    }
-    for (k, p) in file.planes.iter().enumerate() {
-        if p.number != k as i64 + 1 {
-            warn(
-                p.span,
-                format!(
-                    "plane {} is printed in position {} (ATB requires them in order)",
-                    p.number,
-                    k + 1
-                ),
-            );
-        }
-    }
-    let nseg = file.segments.len() as i64;
     let vsegs = file.vehicle_segments.clone();
-    let ground = vsegs.ground;
-    let seg_ok =
-        |s: i64| (s >= 1 && s <= nseg) || vsegs.vehicle_at(s).is_some() || s == ground;
-    let mut odd_segments: std::collections::BTreeMap<i64, (Span, usize)> =
-        std::collections::BTreeMap::new();
-    let fn_ok = |n: i64| n == 0 || file.functions.iter().any(|f| f.number == n.abs());
-    for c in &file.plane_contacts {
-        match file.planes.iter().find(|p| p.number == c.plane) {
-            None => warn(
-                c.span,
-                format!("F.1 contact names plane {}, which is not defined", c.plane),
-            ),
-            Some(p) if !c.echo.first.is_empty() && p.name.trim_end() != c.echo.first.trim_end() => {
-                warn(
-                    c.echo.span,
-                    format!(
-                        "F.1 echo names plane {} {:?}, D.2 names it {:?}",
-                        c.plane, c.echo.first, p.name
-                    ),
-                )
-            }
-            _ => {}
-        }
-        for s in [c.attached_segment, c.contact_segment] {
-            if !seg_ok(s) {
-                odd_segments.entry(s).or_insert((c.span, 0)).1 += 1;
-            }
-        }
-        for n in c.functions {
-            if !fn_ok(n) {
-                warn(
-                    c.span,
-                    format!("F.1 contact names function {n}, which is not defined"),
-                );
-            }
-        }
-        if c.functions[4] == 0 {
-            warn(
-                c.span,
-                "F.1 contact has no friction function (ATB stops with code 105)".into(),
-            );
-        }
-    }
-    for c in &file.segment_contacts {
-        for s in [c.segment, c.contact_segment] {
-            if !seg_ok(s) {
-                odd_segments.entry(s).or_insert((c.span, 0)).1 += 1;
-            }
-        }
-        for n in c.functions {
-            if !fn_ok(n) {
-                warn(
-                    c.span,
-                    format!("F.3 contact names function {n}, which is not defined"),
-                );
-            }
-        }
-    }
-    for (s, (span, n)) in odd_segments {
-        warn(
-            span,
-            format!(
-                "{n} contact card(s) name segment {s}, which is neither a body segment (1..={nseg}), a vehicle \
-                 segment ({}) nor the ground ({ground}) (first use here)",
-                if vsegs.vehicles.is_empty() {
-                    "none".to_string()
-                } else {
-                    vsegs
-                        .vehicles
-                        .iter()
-                        .map(|v| format!("{} {}", v.segment, v.name))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                }
-            ),
-        );
-    }
-    for j in &file.joints {
-        if j.parent.abs() > nseg || j.child > nseg || j.parent.abs() >= j.child {
-            warn(
-                j.span,
-                format!(
-                    "joint {} joins segments {} and {}: ATB requires 0 ≤ |JNT| < J + 1 ≤ {nseg}",
-                    j.index, j.parent, j.child
-                ),
-            );
-        }
-    }
     // The printed paths name every vehicle segment: they must be ours.
     for p in &file.vehicle_paths {
         if vsegs.vehicle_at(p.vehicle_segment).is_none() {
@@ -179,20 +23,9 @@ pub(crate) fn resolve(file: &mut AouFile) {
             );
         }
     }
-    for s in &file.segments {
-        for np in &s.not_printed {
-            warn(
-                np.span,
-                format!(
-                    "segment {} {}: {} printed as {} (too wide for its field); the value is unknown from the echo",
-                    s.index, s.symbol, np.field, np.printed
-                ),
-            );
-        }
-    }
     // Convergence failures name segments by symbol; resolve unique ones.
     for f in &mut file.diagnostics.convergence_failures {
-        let mut m = file.segments.iter().filter(|s| s.symbol == f.segment);
+        let mut m = file.cards.segments.iter().filter(|s| s.symbol == f.segment);
         if let (Some(s), None) = (m.next(), m.next()) {
             f.segment_index = Some(s.index);
         }
@@ -203,18 +36,6 @@ pub(crate) fn resolve(file: &mut AouFile) {
             last,
             "no `Elapsed CPU Time` page: the run did not finish or the file is cut short".into(),
         );
-    }
-    let mut seen = std::collections::HashSet::new();
-    for f in &file.functions {
-        if !seen.insert(f.number) {
-            warn(
-                f.span,
-                format!(
-                    "function {} is defined again; ATB uses the later definition",
-                    f.number
-                ),
-            );
-        }
     }
     file.diagnostics
         .warnings

@@ -59,3 +59,17 @@ pub struct NotPrinted {
     /// Line and column of the field.
     pub span: Span,
 }
+
+/// Something a reader or a cross-check noticed that the user should know,
+/// with its place.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Warning {
+    pub message: String,
+    pub span: Span,
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.span, self.message)
+    }
+}
