@@ -27,6 +27,11 @@ impl<'a> Cursor<'a> {
         self.lines.get(self.pos).copied()
     }
 
+    /// The line `k` lines ahead of the next one (`peek_at(0) == peek()`).
+    pub fn peek_at(&self, k: usize) -> Option<Line<'a>> {
+        self.lines.get(self.pos + k).copied()
+    }
+
     pub fn advance(&mut self) -> Option<Line<'a>> {
         let l = self.peek();
         if l.is_some() {

@@ -351,7 +351,7 @@ fn dispatch(
         }
     } else if run::is_snapshot(l) {
         doc.snapshots.extend(run::parse_snapshot(cur));
-    } else if run::is_injury(l) || run::is_postprocessor_controls(l) {
+    } else if run::is_injury(l) || run::is_postprocessor_controls(cur) {
         doc.injury.extend(run::parse_injury(cur));
     } else if g::is_hbplay(l) {
         doc.run_harness_play.extend(g::parse_hbplay(cur));

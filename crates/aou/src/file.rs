@@ -134,6 +134,52 @@ impl AouFile {
         crate::resolve::link_series(self, first_new);
     }
 
+    /// The points of the H.1–H.3 requests as the time-history headings print
+    /// them (the echo's summary of H cards does not): `(card, item index,
+    /// point)`, for a deck regenerated from this file.
+    pub fn time_history_points(&self) -> Vec<(String, usize, [f64; 3])> {
+        let mut out = Vec::new();
+        for s in &self.time_histories {
+            let Some(card) = s.requested_by.iter().map(|r| r.card.as_str()).find(|c| matches!(*c, "H.1" | "H.2" | "H.3")) else {
+                continue;
+            };
+            for (k, item) in s.items.iter().enumerate() {
+                if let crate::th::SeriesItem::Point { point, .. } = item {
+                    if !out.iter().any(|(c, j, _): &(String, usize, [f64; 3])| c == card && *j == k) {
+                        out.push((card.to_string(), k, *point));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The "Postprocessor Control Parameters" the echo prints for the H.12
+    /// card (`H.12  2  0  1`), as one line, with its place.
+    pub fn postprocessor_controls(&self) -> Option<(String, Span)> {
+        self.injury
+            .iter()
+            .flat_map(|r| r.lines.iter())
+            .find(|(_, text)| text.starts_with("H.12"))
+            .map(|(span, text)| (text.split_whitespace().collect::<Vec<_>>().join(" "), *span))
+    }
+
+    /// Keep the lines of the input deck this run is compared with, so that a
+    /// span into the deck (`span.in_file(k)`) cites `deck.LIN, line 8`.
+    /// Returns `k`; a deck attached twice keeps its first index.
+    pub fn attach_deck(&mut self, name: &str, lines: Vec<String>) -> u16 {
+        if let Some(k) = self.companions.iter().position(|c| c.file == name) {
+            return u16::try_from(k).unwrap_or(u16::MAX);
+        }
+        self.companions.push(Companion {
+            unit: 0,
+            file: name.to_string(),
+            found: true,
+            lines,
+        });
+        u16::try_from(self.companions.len() - 1).unwrap_or(u16::MAX)
+    }
+
     /// Where a span points, for a reader: `page 13, line 407` in the `.aou`,
     /// or `2657_4.t31, line 61` in a companion file.
     pub fn cite(&self, span: Span) -> String {

@@ -277,6 +277,9 @@ pub(crate) fn parse_snapshot(cur: &mut Cursor<'_>) -> Option<Snapshot> {
     let mut heading: Vec<String> = Vec::new();
     loop {
         let Some(l) = cur.peek() else { break };
+        if is_postprocessor_controls(cur) {
+            break;
+        }
         if l.is_blank() || crate::cursor::is_bare_page_header(&l, &[]) {
             cur.advance();
             continue;
@@ -323,8 +326,15 @@ pub(crate) fn parse_snapshot(cur: &mut Cursor<'_>) -> Option<Snapshot> {
     Some(s)
 }
 
-pub(crate) fn is_postprocessor_controls(l: &Line<'_>) -> bool {
-    l.starts_page() && l.contains("Postprocessor Control Parameters")
+/// The postprocessor control page (the H.12 echo): its title on the
+/// page-start line or alone on a line, or a bare page header before it.
+pub(crate) fn is_postprocessor_controls(cur: &Cursor<'_>) -> bool {
+    const TITLE: &str = "Postprocessor Control Parameters";
+    match (cur.peek(), cur.peek_at(1)) {
+        (Some(l), _) if l.contains(TITLE) && (l.starts_page() || l.to_text().trim() == TITLE) => true,
+        (Some(l), Some(n)) => crate::cursor::is_bare_page_header(&l, &[]) && n.contains(TITLE),
+        _ => false,
+    }
 }
 
 pub(crate) fn is_injury(l: &Line<'_>) -> bool {

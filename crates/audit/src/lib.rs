@@ -38,6 +38,28 @@ pub struct Options {
     pub claimed_dv_m_s: Option<f64>,
     /// File name for the checklist.
     pub file_name: String,
+    /// The input deck to compare the echo with (`deck.echo_matches`), made
+    /// with [`attach_deck`] so that its spans cite the deck's lines.
+    pub deck: Option<AttachedDeck>,
+    /// A deck found beside the file that could not be read, and why.
+    pub deck_unreadable: Option<String>,
+}
+
+/// An input deck whose lines the file holds as a companion, so that a deck
+/// span cites `2657_4.LIN, line 8`.
+#[derive(Debug, Clone)]
+pub struct AttachedDeck {
+    pub deck: atb_deck::Deck,
+    /// Index of the deck among `file.companions` (`span.in_file(companion)`).
+    pub companion: u16,
+}
+
+/// Hand the deck's lines to `file` (for citations) and keep the deck for
+/// the audit.
+pub fn attach_deck(file: &mut AouFile, deck: atb_deck::Deck) -> AttachedDeck {
+    let lines = deck.lines.iter().map(|l| l.text.clone()).collect();
+    let companion = file.attach_deck(&deck.name, lines);
+    AttachedDeck { deck, companion }
 }
 
 /// Everything a check may look at.
@@ -46,6 +68,8 @@ pub struct Ctx<'a> {
     pub t: &'a Thresholds,
     pub conv: units::Conv,
     pub claimed_dv_m_s: Option<f64>,
+    pub deck: Option<&'a AttachedDeck>,
+    pub deck_unreadable: Option<&'a str>,
 }
 
 /// Run every check, in checklist order.
@@ -55,6 +79,8 @@ pub fn audit(file: &AouFile, opts: &Options) -> Checklist {
         t: &opts.thresholds,
         conv: units::Conv::new(&file.header.units),
         claimed_dv_m_s: opts.claimed_dv_m_s,
+        deck: opts.deck.as_ref(),
+        deck_unreadable: opts.deck_unreadable.as_deref(),
     };
     let items = checks::ALL
         .iter()

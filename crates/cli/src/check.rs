@@ -1,4 +1,4 @@
-//! `atb-audit check FILE [--claimed-dv V] [--config F] [--format text|json|md]`.
+//! `atb-audit check FILE [--claimed-dv V] [--config F] [--deck D] [--format text|json|md]`.
 
 use std::io::{IsTerminal, Write};
 use std::path::Path;
@@ -31,6 +31,7 @@ pub fn options(
         thresholds,
         claimed_dv_m_s,
         file_name: path.display().to_string(),
+        ..Options::default()
     })
 }
 
@@ -38,11 +39,13 @@ pub fn run(
     path: &Path,
     claimed_dv: Option<&str>,
     config: Option<&Path>,
+    deck: Option<&Path>,
     format: CheckFormat,
     out: &mut dyn Write,
 ) -> Result<u8, Fatal> {
-    let opts = options(path, claimed_dv, config)?;
-    let file = atb_aou::read_path(path)?;
+    let mut opts = options(path, claimed_dv, config)?;
+    let mut file = atb_aou::read_path(path)?;
+    crate::input_deck::attach(&mut file, &mut opts, path, deck)?;
     let list = atb_checks::audit(&file, &opts);
     match format {
         CheckFormat::Json => {

@@ -1,13 +1,26 @@
-//! `atb-audit dump FILE [--format json|text]`.
+//! `atb-audit dump FILE [--format json|text]`: an `.aou` listing, or an
+//! input deck (`.LIN`, `.ain`), read into the same model and printed the
+//! same way.
 
 use std::io::Write;
 use std::path::Path;
 
-use atb_aou::{AouFile, FunctionPart};
+use atb_aou::{AouFile, Cards, FunctionPart, Span};
 
 use crate::{DumpFormat, Fatal};
 
 pub fn run(path: &Path, format: DumpFormat, out: &mut dyn Write) -> Result<u8, Fatal> {
+    if is_deck(path) {
+        let deck = atb_deck::read_path(path)?;
+        match format {
+            DumpFormat::Json => {
+                serde_json::to_writer_pretty(&mut *out, &deck_json(&deck))?;
+                writeln!(out)?;
+            }
+            DumpFormat::Text => deck_text(&deck, path, out)?,
+        }
+        return Ok(0);
+    }
     let file = atb_aou::read_path(path)?;
     match format {
         DumpFormat::Json => {
@@ -19,15 +32,90 @@ pub fn run(path: &Path, format: DumpFormat, out: &mut dyn Write) -> Result<u8, F
     Ok(0)
 }
 
-fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
-    let h = &f.header;
-    let u = &h.units;
+/// A deck by its extension (`.LIN`, `.ain`, any case), else by its first
+/// line (a `.LIN` opens with a quoted date; an `.aou` with ATB's banner).
+pub fn is_deck(path: &Path) -> bool {
+    if path.is_dir() {
+        return false;
+    }
+    let ext = path
+        .extension()
+        .map(|x| x.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    match ext.as_str() {
+        "lin" | "ain" => true,
+        "aou" => false,
+        // Unreadable here: the `.aou` reader names the problem.
+        _ => std::fs::read(path)
+            .is_ok_and(|bytes| atb_deck::detect(&bytes, "") == Ok(atb_deck::DeckFormat::Lin)),
+    }
+}
+
+/// The deck's JSON: its name, form, the cards (the same model as an `.aou`
+/// dump's), the cards read with their lines, and whatever was not read.
+fn deck_json(d: &atb_deck::Deck) -> serde_json::Value {
+    serde_json::json!({
+        "name": d.name,
+        "format": d.format,
+        "cards": d.cards,
+        "records": d.records,
+        "unparsed": d.unparsed,
+        "warnings": d.warnings,
+    })
+}
+
+fn deck_text(d: &atb_deck::Deck, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
     writeln!(out, "{}", path.display())?;
     writeln!(
         out,
-        "  program      {} ({})",
-        h.program_version, h.program_line
+        "  input deck   {} ({} cards on {} lines)",
+        match d.format {
+            atb_deck::DeckFormat::Lin => "list-directed .LIN",
+            atb_deck::DeckFormat::Ain => "fixed-format .ain",
+        },
+        d.records.len(),
+        d.lines.len()
     )?;
+    let cite = |s: Span| d.cite(s.line);
+    let name = |k: i64| d.cards.card_segment_name(k);
+    cards_text(&d.cards, &cite, &name, out)?;
+    writeln!(out, "
+diagnostics")?;
+    writeln!(out, "  warnings {}", d.warnings.len())?;
+    for w in &d.warnings {
+        writeln!(out, "    {}: {}", d.cite(w.span.line), w.message)?;
+    }
+    writeln!(out, "  cards kept verbatim {}", d.cards.extra.len())?;
+    for e in &d.cards.extra {
+        writeln!(out, "    {} ({}, after {})", e.card, d.cite(e.span.line), e.after)?;
+    }
+    writeln!(out, "  unparsed lines {}", d.unparsed.len())?;
+    for (line, text) in &d.unparsed {
+        writeln!(out, "    {}: {}", d.cite(*line), text.trim())?;
+    }
+    Ok(())
+}
+
+fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
+    writeln!(out, "{}", path.display())?;
+    let cite = |s: Span| s.to_string();
+    let name = |k: i64| f.segment_name(k);
+    cards_text(&f.cards, &cite, &name, out)?;
+    echo_text(f, out)
+}
+
+/// The model's cards, whichever reader filled them.
+fn cards_text(
+    f: &Cards,
+    cite: &dyn Fn(Span) -> String,
+    segment_name: &dyn Fn(i64) -> Option<String>,
+    out: &mut dyn Write,
+) -> std::io::Result<()> {
+    let h = &f.header;
+    let u = &h.units;
+    if !h.program_version.is_empty() {
+        writeln!(out, "  program      {} ({})", h.program_version, h.program_line)?;
+    }
     writeln!(out, "  date         {}", h.date)?;
     writeln!(out, "  description  {}", h.description[0])?;
     writeln!(out, "               {}", h.description[1])?;
@@ -57,7 +145,7 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
         writeln!(
             out,
             "  model        {:?}: {} segments, {} joints ({})",
-            b.title, b.segment_count, b.joint_count, b.span
+            b.title, b.segment_count, b.joint_count, cite(b.span)
         )?;
     }
     writeln!(
@@ -77,7 +165,7 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
             b.segment_range(),
             atb_checks::checklist::fmt_num(b.weight),
             u.mass,
-            b.span
+            cite(b.span)
         )?;
         if let Some(h) = &b.human {
             writeln!(
@@ -106,7 +194,7 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
             v.kind,
             v.params.natab,
             v.pulse.len(),
-            v.span
+            cite(v.span)
         )?;
     }
     writeln!(out, "\nplanes ({})", f.planes.len())?;
@@ -115,7 +203,7 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
         writeln!(
             out,
             "  {:3} {:20}  P1 {:?}  P2 {:?}  P3 {:?}  ({})",
-            p.number, p.name, a, b, c, p.span
+            p.number, p.name, a, b, c, cite(p.span)
         )?;
     }
     writeln!(out, "\nfunctions ({})", f.functions.len())?;
@@ -140,7 +228,7 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
             func.title,
             func.d[0],
             func.d[1].abs(),
-            func.span
+            cite(func.span)
         )?;
     }
     writeln!(out, "\nplane contacts ({})", f.plane_contacts.len())?;
@@ -151,12 +239,12 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
             c.plane,
             c.attached_segment,
             c.contact_segment,
-            f.segment_name(c.contact_segment).unwrap_or_default(),
+            segment_name(c.contact_segment).unwrap_or_default(),
             c.ellipsoid,
             c.functions,
             c.option,
             c.output,
-            c.span
+            cite(c.span)
         )?;
     }
     writeln!(out, "\nsegment contacts ({})", f.segment_contacts.len())?;
@@ -170,9 +258,14 @@ fn text(f: &AouFile, path: &Path, out: &mut dyn Write) -> std::io::Result<()> {
             c.other_ellipsoid,
             c.functions,
             c.output,
-            c.span
+            cite(c.span)
         )?;
     }
+    Ok(())
+}
+
+/// What only an `.aou` holds: the run's files, diagnostics, time histories.
+fn echo_text(f: &AouFile, out: &mut dyn Write) -> std::io::Result<()> {
     if let Some(rf) = &f.run_files {
         writeln!(out, "\nrun files ({})", rf.span)?;
         if let Some(b) = &rf.time_history_base {

@@ -9,8 +9,10 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 
 mod check;
+mod deck_cmd;
 mod dump;
 mod dynamics;
+mod input_deck;
 mod report;
 mod series;
 
@@ -33,7 +35,7 @@ pub enum DumpFormat {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Read a .aou file and print its model: a readable summary or the full JSON.
+    /// Read a .aou file or an input deck (.LIN, .ain) and print its model: a readable summary or the full JSON.
     Dump {
         file: std::path::PathBuf,
         #[arg(long, value_enum, default_value = "text")]
@@ -50,6 +52,9 @@ enum Command {
         /// TOML file overriding thresholds (see docs/checks.md).
         #[arg(long)]
         config: Option<std::path::PathBuf>,
+        /// The input deck the run was made from (default: the .LIN/.ain beside the file with its stem).
+        #[arg(long)]
+        deck: Option<std::path::PathBuf>,
         #[arg(long, value_enum, default_value = "text")]
         format: check::CheckFormat,
     },
@@ -65,6 +70,9 @@ enum Command {
         claimed_dv: Option<String>,
         #[arg(long)]
         config: Option<std::path::PathBuf>,
+        /// The input deck the run was made from (default: the .LIN/.ain beside the file with its stem).
+        #[arg(long)]
+        deck: Option<std::path::PathBuf>,
         /// Open index.html when done.
         #[arg(long)]
         open: bool,
@@ -126,6 +134,18 @@ enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: dynamics::OutFormat,
     },
+    /// Regenerate the input deck from a .aou echo, with a side report of the values the echo does not show.
+    Deck {
+        file: std::path::PathBuf,
+        /// The deck to write (default: to stdout, the side report to stderr); the side report goes to OUTPUT.defaults.md.
+        #[arg(short, long)]
+        output: Option<std::path::PathBuf>,
+        #[arg(long, value_enum, default_value = "lin")]
+        format: deck_cmd::FormatArg,
+        /// Replace an existing output file.
+        #[arg(long)]
+        force: bool,
+    },
     /// Print time-history series: a list, or one unit as CSV (one header row naming units).
     Series {
         /// A .aou file (embedded tables and companion .tNN files) or a .tNN file.
@@ -158,15 +178,23 @@ fn main() -> ExitCode {
             files,
             claimed_dv,
             config,
+            deck,
             format,
         } => {
             // Every file in turn; the exit code is the worst (1 if any fails).
             let mut worst = Ok(0);
+            if deck.is_some() && files.len() > 1 {
+                worst = Err(Fatal("check: --deck names the deck of one file; with several, each file's deck is found beside it".into()));
+            }
             for file in &files {
+                if worst.is_err() {
+                    break;
+                }
                 match check::run(
                     file,
                     claimed_dv.as_deref(),
                     config.as_deref(),
+                    deck.as_deref(),
                     format,
                     &mut out,
                 ) {
@@ -184,11 +212,13 @@ fn main() -> ExitCode {
             output,
             claimed_dv,
             config,
+            deck,
             open,
             force,
         } => report::run(
             report::Args {
                 inputs: &inputs,
+                deck: deck.as_deref(),
                 output: output.as_deref(),
                 claimed_dv: claimed_dv.as_deref(),
                 config: config.as_deref(),
@@ -239,6 +269,7 @@ fn main() -> ExitCode {
             contact,
             format,
         } => dynamics::reconstruct_cmd(&file, contact.as_deref(), format, &mut out),
+        Command::Deck { file, output, format, force } => deck_cmd::run(&file, output.as_deref(), format, force, &mut out),
         Command::Series { file, unit, csv } => series::run(&file, unit, csv, &mut out),
     };
     let _ = out.flush();

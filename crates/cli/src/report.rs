@@ -13,6 +13,8 @@ use crate::Fatal;
 
 pub struct Args<'a> {
     pub inputs: &'a [PathBuf],
+    /// The input deck of a single case (else each case's deck beside it).
+    pub deck: Option<&'a Path>,
     pub output: Option<&'a Path>,
     pub claimed_dv: Option<&'a str>,
     pub config: Option<&'a Path>,
@@ -27,9 +29,12 @@ fn stem(p: &Path) -> String {
 }
 
 /// Read, audit and build one case's report files.
-fn one(path: &Path, opts: &Options) -> Result<(Files, atb_checks::Checklist), Fatal> {
+fn one(path: &Path, deck: Option<&Path>, opts: &Options) -> Result<(Files, atb_checks::Checklist), Fatal> {
     let bytes = std::fs::read(path).map_err(|e| Fatal(format!("{}: {e}", path.display())))?;
-    let file = atb_aou::read_path(path)?;
+    let mut file = atb_aou::read_path(path)?;
+    let mut opts = opts.clone();
+    crate::input_deck::attach(&mut file, &mut opts, path, deck)?;
+    let opts = &opts;
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -72,7 +77,7 @@ pub fn run(args: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
             file_name: path.display().to_string(),
             ..opts
         };
-        let (report, list) = one(path, &opts)?;
+        let (report, list) = one(path, args.deck, &opts)?;
         write_atomic(&dir, &report, args.force)?;
         writeln!(
             out,
@@ -91,6 +96,9 @@ pub fn run(args: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
     }
     if files.is_empty() {
         return Err(Fatal("report: no .aou files in the inputs".into()));
+    }
+    if args.deck.is_some() {
+        return Err(Fatal("report: --deck names the deck of one case; a batch finds each case's deck beside it".into()));
     }
     let dir = args
         .output
@@ -122,7 +130,7 @@ pub fn run(args: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
             file_name: p.display().to_string(),
             ..opts.clone()
         };
-        match one(p, &o) {
+        match one(p, None, &o) {
             Ok((report, list)) => {
                 for (rel, bytes) in report.0 {
                     all.0.push((PathBuf::from(&sub).join(rel), bytes));

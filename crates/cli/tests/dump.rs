@@ -57,8 +57,11 @@ fn not_an_aou_exits_2_with_one_line() {
         (dir.join("missing.aou"), "No such file".to_string()),
         (dir.clone(), "is a directory".to_string()),
     ];
+    // A deck named .aou is not taken for one: the listing reader says why.
     if let Some(c) = corpus() {
-        cases.push((c.join("sled/sled.ain"), "no ATB banner on page 1".into()));
+        let ain = dir.join("sled-deck.aou");
+        std::fs::copy(c.join("sled/sled.ain"), &ain).unwrap();
+        cases.push((ain, "no ATB banner on page 1".into()));
     }
     for (path, want) in cases {
         let (code, out, err) = run_os(&["dump".as_ref(), path.as_os_str()]);

@@ -14,6 +14,9 @@ pub struct SubjectCard {
     pub title: String,
     pub segment_count: i64,
     pub joint_count: i64,
+    /// NFBOD, the number of deformable bodies (deck only; the echo does not print it).
+    #[serde(default)]
+    pub nfbod: i64,
     pub span: Span,
 }
 
@@ -37,6 +40,10 @@ pub struct Segment {
     /// printed as `*****`): their value above is NaN. Take them from the deck.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub not_printed: Vec<NotPrinted>,
+    /// LPMI: 1 when a B.2.b card with the principal-axis angles follows
+    /// (deck only; the echo prints the angles whatever LPMI was).
+    #[serde(default)]
+    pub lpmi: i64,
     pub span: Span,
 }
 
@@ -65,6 +72,15 @@ pub struct Joint {
     pub location_child: [f64; 3],
     pub axes_parent: JointAxes,
     pub axes_child: JointAxes,
+    /// IEULER, the two unlock limits (tension, compression) and the third
+    /// set of axis angles of card B.3 (deck only, except the unlock limits
+    /// of slip joints).
+    #[serde(default)]
+    pub ieuler: i64,
+    #[serde(default)]
+    pub unlock: [f64; 2],
+    #[serde(default)]
+    pub euler_axes_deg: [f64; 3],
     pub span: Span,
 }
 

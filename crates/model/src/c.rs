@@ -65,6 +65,9 @@ pub struct SplineInput {
     pub ltype: i64,
     pub lfit: i64,
     pub npts: i64,
+    /// C.2.b VMEG: the option-3 initial angular velocity, deg/UNITT.
+    #[serde(default)]
+    pub vmeg: [f64; 3],
     /// Initial linear position (UNITL) and angular position yaw/pitch/roll (deg).
     pub initial_position: [f64; 3],
     pub initial_angles_deg: [f64; 3],

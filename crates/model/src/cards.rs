@@ -50,6 +50,33 @@ pub struct Cards {
     pub harness: Option<Harness>,
     pub initial_conditions: InitialConditions,
     pub time_history_requests: Vec<TimeHistoryRequest>,
+    /// The function number that ended the E cards (one above MAX_FUNC = 98;
+    /// the decks use 999). Deck only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub functions_end: Option<i64>,
+    /// F.4.a: one count per joint (its meaning is not in FORMAT.md; every
+    /// corpus deck gives zeros). Deck only.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub f4_counts: Vec<i64>,
+    /// Cards kept as they were given: sections without a layout here (D.3
+    /// belts, D.4 air bags, D.6 constraints, Euler-joint extras, the H.10
+    /// reference card, H.12…), in deck order, each after the card group it
+    /// followed.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub extra: Vec<ExtraCard>,
+}
+
+/// A card kept verbatim: its label, the group it follows, its values as
+/// tokens and its lines as given.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ExtraCard {
+    pub card: String,
+    /// The card group it was read after (`D.2`, `H.10`), where a writer puts it back.
+    pub after: String,
+    pub lines: Vec<String>,
+    /// True when read from a fixed-format deck (its lines keep their columns).
+    pub fixed: bool,
+    pub span: crate::Span,
 }
 
 impl Cards {
@@ -80,6 +107,9 @@ impl Cards {
             harness: None,
             initial_conditions: InitialConditions::default(),
             time_history_requests: Vec::new(),
+            functions_end: None,
+            f4_counts: Vec::new(),
+            extra: Vec::new(),
         }
     }
 

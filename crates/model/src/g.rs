@@ -27,6 +27,10 @@ pub struct InitialRotation {
     pub angular_velocity_deg: [f64; 3],
     /// IYPR: the rotation sequence (three axis numbers) and the reference.
     pub iypr: Vec<i64>,
+    /// The G.3.b card (primary and secondary axes, II, IK, JJ, JK) when
+    /// IYPR(1) < 0 (deck only).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub projection: Vec<f64>,
     pub span: Span,
 }
 
@@ -99,5 +103,11 @@ pub struct TimeHistoryRequest {
     pub count: i64,
     pub items: Vec<i64>,
     pub references: Vec<i64>,
+    /// H.1–H.3: the point of each item in its segment's axes (UNITL) and
+    /// its NODPR flag (deck only; the echo's summary does not print them).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub points: Vec<[f64; 3]>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub flags: Vec<i64>,
     pub span: Span,
 }

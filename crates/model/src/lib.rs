@@ -56,5 +56,5 @@ pub use c::{PulseRow, Vehicle, VehicleKind, VehicleSegments};
 pub use d::Plane;
 pub use e::{ForceFunction, FunctionKind, FunctionPart};
 pub use f::{slot_roles, PlaneContact, SegmentContact, SlotRole};
-pub use cards::Cards;
+pub use cards::{Cards, ExtraCard};
 pub use span::{NotPrinted, Span, Warning};

@@ -62,6 +62,7 @@ pub(crate) fn parse_b1_b2(cur: &mut Cursor<'_>, out: &mut BCards) -> Result<()> 
         title,
         segment_count,
         joint_count,
+        nfbod: 0,
         span: l.span(),
     });
     // Header lines of B.2 down to the first row.
@@ -157,6 +158,7 @@ fn b2_row(l: &Line<'_>) -> Option<Segment> {
         center: vec3(&values, 7),
         principal_axes_deg: vec3(&values, 10),
         not_printed,
+        lpmi: 0,
         span: l.span(),
     })
 }
@@ -232,6 +234,9 @@ pub(crate) fn parse_b3(cur: &mut Cursor<'_>, out: &mut BCards) -> Result<()> {
             location_child: vec3(v, 5),
             axes_parent,
             axes_child,
+            ieuler: 0,
+            unlock: [0.0; 2],
+            euler_axes_deg: [0.0; 3],
             span: r.span,
         });
     }

@@ -220,6 +220,7 @@ fn parse_spline(cur: &mut Cursor<'_>, span: Span) -> Result<SplineInput> {
         ltype,
         lfit,
         npts,
+        vmeg: [0.0; 3],
         initial_position: vec3(&pos, 0),
         initial_angles_deg: vec3(&pos, 3),
         initial_velocity: vec3(&vel, 0),

@@ -64,6 +64,7 @@ pub(crate) fn parse(cur: &mut Cursor<'_>, out: &mut InitialConditions) {
                         angles_deg: vec3(v, 0),
                         angular_velocity_deg: vec3(v, 3),
                         iypr: v.iter().skip(6).map(|x| *x as i64).collect(),
+                        projection: Vec::new(),
                         span: r.span,
                     });
                 } else {
@@ -237,6 +238,8 @@ pub(crate) fn parse_h(
                 count: v.first().copied().unwrap_or(0.0) as i64,
                 items: v.iter().skip(1).map(|x| *x as i64).collect(),
                 references: Vec::new(),
+                points: Vec::new(),
+                flags: Vec::new(),
                 span: l.span(),
             });
             cur.advance();

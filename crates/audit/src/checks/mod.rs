@@ -7,6 +7,7 @@ use crate::{Ctx, Item};
 
 pub mod contact_combined_law;
 pub mod contact_stiffness;
+pub mod deck_echo_matches;
 pub mod function_example_fingerprint;
 pub mod function_rate_factor_shape;
 pub mod function_title_value;
@@ -21,7 +22,8 @@ pub mod subject_summary;
 
 pub type Check = fn(&Ctx<'_>) -> Item;
 
-pub const ALL: [Check; 13] = [
+pub const ALL: [Check; 14] = [
+    deck_echo_matches::check,
     subject_summary::check,
     pulse_delta_v::check,
     contact_stiffness::check,
