@@ -11,4 +11,6 @@ done
 mkdir -p corpus/read_time_histories
 cp ../fixtures/*.t31 corpus/read_time_histories/
 [ -d "$C" ] && find "$C" -name '*.t[0-9][0-9]' -exec cp {} corpus/read_time_histories/ \;
+mkdir -p corpus/read_deck
+[ -d "$C" ] && find "$C" \( -iname '*.lin' -o -iname '*.ain' \) -exec cp {} corpus/read_deck/ \;
 echo seeded

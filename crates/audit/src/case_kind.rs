@@ -18,14 +18,14 @@
 //!   vehicle's, even when that vehicle carries nothing) are what matter.
 
 use atb_aou::{AouFile, Span, Vehicle, VehicleKind};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::checklist::{fmt_2, fmt_num};
 use crate::units::{Conv, MPH_PER_M_S};
 use crate::Evidence;
 
 /// What drives the run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum DeliveryKind {
     /// A vehicle carrying the contacts, driven by a C.3 deceleration table.

@@ -90,8 +90,9 @@ pub fn mass_split(file: &AouFile) -> ([f64; 3], Vec<(i64, String, usize)>) {
     (w, used)
 }
 
-/// Seat-back plane contacts with their rod mass (by the contacting segment).
-pub fn backrest_contacts(file: &AouFile, t: &crate::Thresholds) -> Vec<(usize, usize)> {
+/// Every plane contact whose plane is a seat back (by its title, see
+/// [`crate::surface`]): indices into `plane_contacts`.
+pub fn seat_back_contacts(file: &AouFile, t: &crate::Thresholds) -> Vec<usize> {
     file.plane_contacts
         .iter()
         .enumerate()
@@ -99,6 +100,15 @@ pub fn backrest_contacts(file: &AouFile, t: &crate::Thresholds) -> Vec<(usize, u
             file.plane(c.plane)
                 .is_some_and(|p| crate::surface::kind_of(&p.name, t) == "seat_back")
         })
+        .map(|(k, _)| k)
+        .collect()
+}
+
+/// Seat-back plane contacts with their rod mass (by the contacting segment).
+pub fn backrest_contacts(file: &AouFile, t: &crate::Thresholds) -> Vec<(usize, usize)> {
+    seat_back_contacts(file, t)
+        .into_iter()
+        .filter_map(|k| file.plane_contacts.get(k).map(|c| (k, c)))
         .filter_map(|(k, c)| {
             file.segment(c.contact_segment)
                 .and_then(|s| rod_mass_of(&s.symbol))

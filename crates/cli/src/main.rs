@@ -14,6 +14,7 @@ mod dump;
 mod dynamics;
 mod input_deck;
 mod report;
+mod rerun_cmd;
 mod series;
 
 #[derive(Parser)]
@@ -73,6 +74,9 @@ enum Command {
         /// The input deck the run was made from (default: the .LIN/.ain beside the file with its stem).
         #[arg(long)]
         deck: Option<std::path::PathBuf>,
+        /// A counterfactual grid of this case (atb-audit counterfactual … -o DIR), for the "Re-run it" section.
+        #[arg(long)]
+        grid: Option<std::path::PathBuf>,
         /// Open index.html when done.
         #[arg(long)]
         open: bool,
@@ -146,6 +150,55 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Write counterfactual decks (the paper's re-runs): the backrest law, its rate terms, a stiffness × Δv grid; run them with --atb.
+    Counterfactual {
+        file: std::path::PathBuf,
+        /// One backrest stiffness for the seat-back contacts' F1: 100lb/in, 17.5N/mm.
+        #[arg(long)]
+        backrest: Option<String>,
+        /// `off` sets the seat-back contacts' rate-dependent slots (negative F2, F3, F4) to 0.
+        #[arg(long, value_enum)]
+        rate_terms: Option<rerun_cmd::OnOff>,
+        /// Grid stiffnesses: 50,100,150,200,250,500,1000lb/in.
+        #[arg(long)]
+        k: Option<String>,
+        /// Grid Δv values: 2,4,6,8,10mph.
+        #[arg(long)]
+        dv: Option<String>,
+        /// The paper's Table 1 grid (7 stiffnesses × 5 Δv); --k and --dv override its axes.
+        #[arg(long)]
+        table1: bool,
+        /// The seat-back plane numbers, when the plane titles do not say: 2,3.
+        #[arg(long)]
+        planes: Option<String>,
+        /// The grid directory.
+        #[arg(short, long)]
+        output: std::path::PathBuf,
+        #[arg(long, value_enum, default_value = "lin")]
+        format: deck_cmd::FormatArg,
+        /// Your ATB executable: run every deck (each in its own directory, in parallel), then read the results.
+        #[arg(long)]
+        atb: Option<std::path::PathBuf>,
+        /// Time limit per ATB run, seconds.
+        #[arg(long, default_value_t = 600)]
+        timeout: u64,
+        /// ATB runs at a time (0: one per core).
+        #[arg(long, default_value_t = 0)]
+        jobs: usize,
+        /// Replace an existing grid (and re-run decks that have an output).
+        #[arg(long)]
+        force: bool,
+    },
+    /// Read a counterfactual grid's ATB outputs: Table 1, iso-shear contours, amplification, with the rod model alongside.
+    Grid {
+        dir: std::path::PathBuf,
+        /// Where to write the results (default DIR/results).
+        #[arg(short, long)]
+        output: Option<std::path::PathBuf>,
+        /// Replace an existing output directory.
+        #[arg(long)]
+        force: bool,
+    },
     /// Print time-history series: a list, or one unit as CSV (one header row naming units).
     Series {
         /// A .aou file (embedded tables and companion .tNN files) or a .tNN file.
@@ -213,12 +266,14 @@ fn main() -> ExitCode {
             claimed_dv,
             config,
             deck,
+            grid,
             open,
             force,
         } => report::run(
             report::Args {
                 inputs: &inputs,
                 deck: deck.as_deref(),
+                grid: grid.as_deref(),
                 output: output.as_deref(),
                 claimed_dv: claimed_dv.as_deref(),
                 config: config.as_deref(),
@@ -270,6 +325,25 @@ fn main() -> ExitCode {
             format,
         } => dynamics::reconstruct_cmd(&file, contact.as_deref(), format, &mut out),
         Command::Deck { file, output, format, force } => deck_cmd::run(&file, output.as_deref(), format, force, &mut out),
+        Command::Counterfactual { file, backrest, rate_terms, k, dv, table1, planes, output, format, atb, timeout, jobs, force } => rerun_cmd::counterfactual(
+            rerun_cmd::Args {
+                file: &file,
+                backrest: backrest.as_deref(),
+                rate_terms,
+                k: k.as_deref(),
+                dv: dv.as_deref(),
+                table1,
+                planes: planes.as_deref(),
+                output: &output,
+                format,
+                atb: atb.as_deref(),
+                timeout_s: timeout,
+                jobs,
+                force,
+            },
+            &mut out,
+        ),
+        Command::Grid { dir, output, force } => rerun_cmd::grid(&dir, output.as_deref(), force, &mut out),
         Command::Series { file, unit, csv } => series::run(&file, unit, csv, &mut out),
     };
     let _ = out.flush();

@@ -15,6 +15,8 @@ pub struct Args<'a> {
     pub inputs: &'a [PathBuf],
     /// The input deck of a single case (else each case's deck beside it).
     pub deck: Option<&'a Path>,
+    /// A counterfactual grid of this case, for the "Re-run it" section.
+    pub grid: Option<&'a Path>,
     pub output: Option<&'a Path>,
     pub claimed_dv: Option<&'a str>,
     pub config: Option<&'a Path>,
@@ -29,7 +31,7 @@ fn stem(p: &Path) -> String {
 }
 
 /// Read, audit and build one case's report files.
-fn one(path: &Path, deck: Option<&Path>, opts: &Options) -> Result<(Files, atb_checks::Checklist), Fatal> {
+fn one(path: &Path, deck: Option<&Path>, grid: Option<&Path>, opts: &Options) -> Result<(Files, atb_checks::Checklist), Fatal> {
     let bytes = std::fs::read(path).map_err(|e| Fatal(format!("{}: {e}", path.display())))?;
     let mut file = atb_aou::read_path(path)?;
     let mut opts = opts.clone();
@@ -39,7 +41,10 @@ fn one(path: &Path, deck: Option<&Path>, opts: &Options) -> Result<(Files, atb_c
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let a = analyse(file, &bytes, &name, opts);
+    let mut a = analyse(file, &bytes, &name, opts);
+    if let Some(g) = grid {
+        a.rerun.grid = Some(atb_rerun::grid::ingest(g)?);
+    }
     Ok((build(&a), a.checklist))
 }
 
@@ -77,7 +82,7 @@ pub fn run(args: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
             file_name: path.display().to_string(),
             ..opts
         };
-        let (report, list) = one(path, args.deck, &opts)?;
+        let (report, list) = one(path, args.deck, args.grid, &opts)?;
         write_atomic(&dir, &report, args.force)?;
         writeln!(
             out,
@@ -97,8 +102,8 @@ pub fn run(args: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
     if files.is_empty() {
         return Err(Fatal("report: no .aou files in the inputs".into()));
     }
-    if args.deck.is_some() {
-        return Err(Fatal("report: --deck names the deck of one case; a batch finds each case's deck beside it".into()));
+    if args.deck.is_some() || args.grid.is_some() {
+        return Err(Fatal("report: --deck and --grid belong to one case; a batch finds each case's deck beside it".into()));
     }
     let dir = args
         .output
@@ -130,7 +135,7 @@ pub fn run(args: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
             file_name: p.display().to_string(),
             ..opts.clone()
         };
-        match one(p, None, &o) {
+        match one(p, None, None, &o) {
             Ok((report, list)) => {
                 for (rel, bytes) in report.0 {
                     all.0.push((PathBuf::from(&sub).join(rel), bytes));

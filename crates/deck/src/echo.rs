@@ -21,7 +21,7 @@ use atb_model::{Cards, Span};
 use serde::Serialize;
 
 /// One value the echo does not show, written as a default.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct Defaulted {
     pub card: String,
     pub field: String,
@@ -91,6 +91,42 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
                 s.values.get(1).copied().unwrap_or(0.0),
             ];
         }
+    }
+    // B.4–B.6 are printed by every ATB run; a listing without them (cut,
+    // or hand-made) still needs the cards for a deck.
+    let span = c.subject.as_ref().map(|s| s.span).unwrap_or_default();
+    if c.joint_springs.len() < c.joints.len() {
+        let from = c.joint_springs.len();
+        for j in c.joints.iter().skip(from) {
+            let zero = atb_model::b::SpringCoefficients { coefficients: [0.0; 3], energy_dissipation: 0.0, stop_deg: 0.0 };
+            c.joint_springs.push(atb_model::b::JointSpring { joint: j.index, symbol: j.symbol.clone(), flexural: zero.clone(), torsional: zero, span: Span::default() });
+        }
+        note("B.4", "joint springs", format!("0 for joints {}–{}", from + 1, c.joints.len()), "the echo prints no B.4 table for them: take them from the original deck", span);
+    }
+    if c.joint_viscous.len() < c.joints.len() {
+        let from = c.joint_viscous.len();
+        for j in c.joints.iter().skip(from) {
+            c.joint_viscous.push(atb_model::b::JointViscous {
+                joint: j.index,
+                symbol: j.symbol.clone(),
+                viscous: 0.0,
+                coulomb_friction: 0.0,
+                full_friction_velocity: 0.0,
+                max_locked_torque: 0.0,
+                min_unlocked_torque: 0.0,
+                min_unlocked_velocity: 0.0,
+                impulse_restitution: 0.0,
+                span: Span::default(),
+            });
+        }
+        note("B.5", "joint viscous and friction values", format!("0 for joints {}–{}", from + 1, c.joints.len()), "the echo prints no B.5 table for them: take them from the original deck", span);
+    }
+    if c.convergence_inputs.len() < c.segments.len() {
+        let from = c.convergence_inputs.len();
+        for g in c.segments.iter().skip(from) {
+            c.convergence_inputs.push(atb_model::b::ConvergenceInput { segment: g.index, symbol: g.symbol.clone(), values: [[0.0; 3]; 4], span: Span::default() });
+        }
+        note("B.6", "integration convergence tests", format!("0 for segments {}–{}", from + 1, c.segments.len()), "the echo prints no B.6 table for them: take them from the original deck", span);
     }
     note("B.3", "IEULER, unlock limits, third axis set", "0 (unlock limits from the slip-joint table where printed)".into(), "not printed by the echo", Span::default());
     note("F.4.a", "counts", "0 for every joint".into(), "the echo does not print the F.4 cards", Span::default());

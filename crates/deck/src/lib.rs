@@ -37,7 +37,7 @@ use serde::{Deserialize, Serialize};
 
 pub use error::DeckError;
 pub use sink::{AinSink, LinSink, Sink};
-pub use source::{DeckLine, FixedSource, ListSource, Record, Source};
+pub use source::{DeckCursor, DeckLine, FixedSource, ListSource, Record, Source};
 
 /// Which form a deck is in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

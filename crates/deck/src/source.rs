@@ -101,23 +101,68 @@ pub trait Source {
     /// list-directed deck the layout only gives each item's kind). Starts a
     /// new line.
     fn read(&mut self, card: &str, fmt: &str, n: usize) -> Result<Vec<Val>, DeckError>;
-    /// Consume one line without reading it (a dummy record), with its span.
-    fn skip_record(&mut self, card: &str) -> Result<Span, DeckError>;
     /// True for a fixed-format deck.
     fn fixed(&self) -> bool;
-    /// The next line's label, if it has one (for sections we read by label).
-    fn peek_label(&self) -> Option<String>;
-    /// The next line, if any.
-    fn peek_line(&self) -> Option<&DeckLine>;
-    /// Lines not consumed yet.
-    fn remaining(&self) -> usize;
-    /// Skip comment lines (a first item starting with `#`, CHECK_COMMENT).
-    fn skip_comments(&mut self);
-    /// Every card read so far: label, first line, line count.
-    fn records(&self) -> &[Record];
     /// The first integer of the next READ (under `fmt`), without consuming
     /// it: a count that sizes the rest of the same READ (H.4's KSG).
     fn peek_count(&self, fmt: &str) -> Option<i64>;
+    /// The lines and the position both kinds of deck share.
+    fn cursor(&self) -> &DeckCursor;
+    fn cursor_mut(&mut self) -> &mut DeckCursor;
+
+    /// Consume one line without reading it (a dummy record), with its span.
+    fn skip_record(&mut self, card: &str) -> Result<Span, DeckError> {
+        let c = self.cursor_mut();
+        let line = c.lines.get(c.pos).ok_or_else(|| DeckError::Truncated {
+            file: c.name.clone(),
+            card: card.to_string(),
+            expected: "a record".into(),
+        })?;
+        let number = line.number;
+        c.pos += 1;
+        c.records.push(Record { card: card.to_string(), line: number, lines: 1 });
+        Ok(span(number, 0))
+    }
+    /// The next line's label, if it has one (for sections we read by label).
+    fn peek_label(&self) -> Option<String> {
+        self.peek_line().and_then(|l| l.label.clone())
+    }
+    /// The next line, if any.
+    fn peek_line(&self) -> Option<&DeckLine> {
+        let c = self.cursor();
+        c.lines.get(c.pos)
+    }
+    /// Non-blank lines not consumed yet.
+    fn remaining(&self) -> usize {
+        let c = self.cursor();
+        c.lines.iter().skip(c.pos).filter(|l| !l.text.trim().is_empty()).count()
+    }
+    /// Skip comment lines (a first item starting with `#`, CHECK_COMMENT).
+    fn skip_comments(&mut self) {
+        let c = self.cursor_mut();
+        while c.lines.get(c.pos).is_some_and(|l| l.text.trim_start().starts_with('#')) {
+            c.pos += 1;
+        }
+    }
+    /// Every card read so far: label, first line, line count.
+    fn records(&self) -> &[Record] {
+        &self.cursor().records
+    }
+}
+
+/// A deck's lines, the next one to read, and the cards read so far.
+#[derive(Debug, Clone)]
+pub struct DeckCursor {
+    pub lines: Vec<DeckLine>,
+    pub pos: usize,
+    pub records: Vec<Record>,
+    pub name: String,
+}
+
+impl DeckCursor {
+    pub fn new(lines: Vec<DeckLine>, name: &str) -> Self {
+        DeckCursor { lines, pos: 0, records: Vec::new(), name: name.to_string() }
+    }
 }
 
 /// A card as it was read: its label, the deck line it started on and how
@@ -140,10 +185,7 @@ fn span(line: u32, col: usize) -> Span {
 
 /// A list-directed deck (`.LIN`).
 pub struct ListSource {
-    pub lines: Vec<DeckLine>,
-    pub pos: usize,
-    pub records: Vec<Record>,
-    name: String,
+    cur: DeckCursor,
 }
 
 /// A token of a list-directed line: its text (quotes removed for strings),
@@ -223,12 +265,12 @@ fn parse_real(t: &str) -> Option<f64> {
 
 impl ListSource {
     pub fn new(lines: Vec<DeckLine>, name: &str) -> Self {
-        ListSource { lines, pos: 0, records: Vec::new(), name: name.to_string() }
+        ListSource { cur: DeckCursor::new(lines, name) }
     }
 
     fn err(&self, line: u32, col: usize, expected: String, found: String) -> DeckError {
         DeckError::Syntax {
-            file: self.name.clone(),
+            file: self.cur.name.clone(),
             line,
             column: u32::try_from(col + 1).unwrap_or(u32::MAX),
             expected,
@@ -239,26 +281,26 @@ impl ListSource {
 
 impl Source for ListSource {
     fn peek_count(&self, _fmt: &str) -> Option<i64> {
-        let l = self.lines.get(self.pos)?;
+        let l = self.cur.lines.get(self.cur.pos)?;
         let t = tokenize(&l.text).into_iter().next()?;
         parse_int(&t.text)
     }
 
     fn read(&mut self, card: &str, fmt: &str, n: usize) -> Result<Vec<Val>, DeckError> {
         let kinds = Format::parse(fmt).kinds(n);
-        let first_line = self.pos;
+        let first_line = self.cur.pos;
         let mut out: Vec<Val> = Vec::with_capacity(n);
         'lines: while out.len() < n {
-            let Some(line) = self.lines.get(self.pos) else {
+            let Some(line) = self.cur.lines.get(self.cur.pos) else {
                 return Err(DeckError::Truncated {
-                    file: self.name.clone(),
+                    file: self.cur.name.clone(),
                     card: card.to_string(),
                     expected: format!("{} more value(s)", n - out.len()),
                 });
             };
             let number = line.number;
             let text = line.text.clone();
-            self.pos += 1;
+            self.cur.pos += 1;
             for tok in tokenize(&text) {
                 if tok.slash {
                     // `/` ends the READ: the items left keep their defaults.
@@ -285,7 +327,7 @@ impl Source for ListSource {
                 let Some(value) = value else {
                     // A label or stray text where a number belongs: the line
                     // ends here (labels are never read, FORMAT.md §7.2).
-                    if out.is_empty() && self.pos == first_line + 1 {
+                    if out.is_empty() && self.cur.pos == first_line + 1 {
                         return Err(self.err(number, tok.col, format!("{card}: a {kind:?} value"), tok.text));
                     }
                     continue 'lines;
@@ -300,70 +342,33 @@ impl Source for ListSource {
                 }
             }
         }
-        let used = u32::try_from(self.pos - first_line).unwrap_or(u32::MAX);
-        let line = self.lines.get(first_line).map(|l| l.number).unwrap_or(0);
-        self.records.push(Record { card: card.to_string(), line, lines: used });
+        let used = u32::try_from(self.cur.pos - first_line).unwrap_or(u32::MAX);
+        let line = self.cur.lines.get(first_line).map(|l| l.number).unwrap_or(0);
+        self.cur.records.push(Record { card: card.to_string(), line, lines: used });
         Ok(out)
-    }
-
-    fn skip_record(&mut self, card: &str) -> Result<Span, DeckError> {
-        let line = self.lines.get(self.pos).ok_or_else(|| DeckError::Truncated {
-            file: self.name.clone(),
-            card: card.to_string(),
-            expected: "a record".into(),
-        })?;
-        let number = line.number;
-        self.pos += 1;
-        self.records.push(Record { card: card.to_string(), line: number, lines: 1 });
-        Ok(span(number, 0))
     }
 
     fn fixed(&self) -> bool {
         false
     }
 
-    fn peek_label(&self) -> Option<String> {
-        self.lines.get(self.pos).and_then(|l| l.label.clone())
+    fn cursor(&self) -> &DeckCursor {
+        &self.cur
     }
 
-    fn peek_line(&self) -> Option<&DeckLine> {
-        self.lines.get(self.pos)
-    }
-
-    fn remaining(&self) -> usize {
-        self.lines
-            .iter()
-            .skip(self.pos)
-            .filter(|l| !l.text.trim().is_empty())
-            .count()
-    }
-
-    fn skip_comments(&mut self) {
-        while self
-            .lines
-            .get(self.pos)
-            .is_some_and(|l| l.text.trim_start().starts_with('#'))
-        {
-            self.pos += 1;
-        }
-    }
-
-    fn records(&self) -> &[Record] {
-        &self.records
+    fn cursor_mut(&mut self) -> &mut DeckCursor {
+        &mut self.cur
     }
 }
 
 /// A fixed-format deck (`.ain`).
 pub struct FixedSource {
-    pub lines: Vec<DeckLine>,
-    pub pos: usize,
-    pub records: Vec<Record>,
-    name: String,
+    cur: DeckCursor,
 }
 
 impl FixedSource {
     pub fn new(lines: Vec<DeckLine>, name: &str) -> Self {
-        FixedSource { lines, pos: 0, records: Vec::new(), name: name.to_string() }
+        FixedSource { cur: DeckCursor::new(lines, name) }
     }
 }
 
@@ -401,7 +406,7 @@ fn fixed_number(field: &str, kind: Kind, decimals: usize) -> Option<Value> {
 
 impl Source for FixedSource {
     fn peek_count(&self, fmt: &str) -> Option<i64> {
-        let l = self.lines.get(self.pos)?;
+        let l = self.cur.lines.get(self.cur.pos)?;
         let first = Format::parse(fmt).steps(1).into_iter().find_map(|s| match s {
             Step::Field { col, width, .. } => Some((col, width)),
             Step::Record => None,
@@ -415,23 +420,23 @@ impl Source for FixedSource {
 
     fn read(&mut self, card: &str, fmt: &str, n: usize) -> Result<Vec<Val>, DeckError> {
         let steps = Format::parse(fmt).steps(n);
-        let first = self.pos;
-        let mut line = self.lines.get(self.pos).cloned().ok_or_else(|| DeckError::Truncated {
-            file: self.name.clone(),
+        let first = self.cur.pos;
+        let mut line = self.cur.lines.get(self.cur.pos).cloned().ok_or_else(|| DeckError::Truncated {
+            file: self.cur.name.clone(),
             card: card.to_string(),
             expected: format!("{n} value(s)"),
         })?;
-        self.pos += 1;
+        self.cur.pos += 1;
         let mut out = Vec::with_capacity(n);
         for st in steps {
             match st {
                 Step::Record => {
-                    line = self.lines.get(self.pos).cloned().ok_or_else(|| DeckError::Truncated {
-                        file: self.name.clone(),
+                    line = self.cur.lines.get(self.cur.pos).cloned().ok_or_else(|| DeckError::Truncated {
+                        file: self.cur.name.clone(),
                         card: card.to_string(),
                         expected: format!("{} more value(s)", n - out.len()),
                     })?;
-                    self.pos += 1;
+                    self.cur.pos += 1;
                 }
                 Step::Field { col, width, kind, decimals } => {
                     let field: String = line.text.chars().skip(col).take(width).collect();
@@ -441,7 +446,7 @@ impl Source for FixedSource {
                     };
                     let Some(value) = value else {
                         return Err(DeckError::Syntax {
-                            file: self.name.clone(),
+                            file: self.cur.name.clone(),
                             line: line.number,
                             column: u32::try_from(col + 1).unwrap_or(u32::MAX),
                             expected: format!("{card}: a {kind:?} field of {width} columns"),
@@ -452,56 +457,22 @@ impl Source for FixedSource {
                 }
             }
         }
-        let start = self.lines.get(first).map(|l| l.number).unwrap_or(0);
-        let used = u32::try_from(self.pos - first).unwrap_or(u32::MAX);
-        self.records.push(Record { card: card.to_string(), line: start, lines: used });
+        let start = self.cur.lines.get(first).map(|l| l.number).unwrap_or(0);
+        let used = u32::try_from(self.cur.pos - first).unwrap_or(u32::MAX);
+        self.cur.records.push(Record { card: card.to_string(), line: start, lines: used });
         Ok(out)
-    }
-
-    fn skip_record(&mut self, card: &str) -> Result<Span, DeckError> {
-        let line = self.lines.get(self.pos).ok_or_else(|| DeckError::Truncated {
-            file: self.name.clone(),
-            card: card.to_string(),
-            expected: "a record".into(),
-        })?;
-        let number = line.number;
-        self.pos += 1;
-        self.records.push(Record { card: card.to_string(), line: number, lines: 1 });
-        Ok(span(number, 0))
     }
 
     fn fixed(&self) -> bool {
         true
     }
 
-    fn peek_label(&self) -> Option<String> {
-        self.lines.get(self.pos).and_then(|l| l.label.clone())
+    fn cursor(&self) -> &DeckCursor {
+        &self.cur
     }
 
-    fn peek_line(&self) -> Option<&DeckLine> {
-        self.lines.get(self.pos)
-    }
-
-    fn remaining(&self) -> usize {
-        self.lines
-            .iter()
-            .skip(self.pos)
-            .filter(|l| !l.text.trim().is_empty())
-            .count()
-    }
-
-    fn skip_comments(&mut self) {
-        while self
-            .lines
-            .get(self.pos)
-            .is_some_and(|l| l.text.trim_start().starts_with('#'))
-        {
-            self.pos += 1;
-        }
-    }
-
-    fn records(&self) -> &[Record] {
-        &self.records
+    fn cursor_mut(&mut self) -> &mut DeckCursor {
+        &mut self.cur
     }
 }
 
@@ -514,7 +485,7 @@ mod tests {
     fn list_directed_lines_labels_and_continuation() {
         let text = "\"LT \"    29.92467    1.352168    CARD B.2.a\n0    0    0.25    25    0.5    100    \n2    1000    3    1000    \n3*0 /\n";
         let mut s = ListSource::new(lines(text.as_bytes(), false), "t.LIN");
-        assert_eq!(s.lines[0].label.as_deref(), Some("B.2.a"));
+        assert_eq!(s.cursor().lines[0].label.as_deref(), Some("B.2.a"));
         let v = s.read("B.2.a", "A4, 2F6.0", 3).unwrap();
         assert_eq!(v[0].value, Value::Text("LT ".into()));
         assert_eq!(v[2].f(), 1.352168);
@@ -531,7 +502,7 @@ mod tests {
     fn fixed_fields() {
         let text = " LT  134.7721.62801.01011.79545.16807.43603.7780.00000.00000-.0720   0  B.2 \n";
         let mut s = FixedSource::new(lines(text.as_bytes(), true), "t.ain");
-        assert_eq!(s.lines[0].label.as_deref(), Some("B.2"));
+        assert_eq!(s.cursor().lines[0].label.as_deref(), Some("B.2"));
         let v = s.read("B.2", "A4, 2X, 10F6.0, I4", 12).unwrap();
         assert_eq!(v[0].s(), " LT");
         assert_eq!(v[1].f(), 34.772);

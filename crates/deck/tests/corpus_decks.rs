@@ -3,38 +3,11 @@
 
 use std::path::PathBuf;
 
-fn corpus() -> Option<PathBuf> {
-    let dir = std::env::var_os("ATB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/atb/corpus"));
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!("NOTICE: ATB corpus not found; corpus deck tests skipped");
-        None
-    }
-}
+use atb_testkit::corpus;
 
 /// Every deck of the corpus (`.LIN`, `.ain`), found by walking the folder.
 fn decks() -> Vec<PathBuf> {
-    let Some(root) = corpus() else { return Vec::new() };
-    let mut out = Vec::new();
-    let mut dirs = vec![root];
-    while let Some(d) = dirs.pop() {
-        for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                dirs.push(p);
-            } else if p
-                .extension()
-                .is_some_and(|x| x.eq_ignore_ascii_case("lin") || x.eq_ignore_ascii_case("ain"))
-            {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
+    atb_testkit::corpus_files(&["lin", "ain"])
 }
 
 /// What the `.aou` shows outside the echo, for a regenerated deck.

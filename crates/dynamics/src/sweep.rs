@@ -197,8 +197,8 @@ pub fn contours(dvs: &[f64], ks: &[f64], table: &[SweepCell], levels: &[f64]) ->
         }
     }
     let axis = |a: &[f64], x: f64| -> f64 {
-        // contour's cell coordinates: grid point i sits at i (+0.5 offsets
-        // are avoided by x_origin 0, step 1). Interpolate between points.
+        // `x` is a grid index (the builder's coordinate less 0.5):
+        // interpolate between the grid values it falls between.
         let x = x.clamp(0.0, (a.len() - 1) as f64);
         let i = (x.floor() as usize).min(a.len() - 2);
         let f = x - i as f64;
@@ -208,7 +208,9 @@ pub fn contours(dvs: &[f64], ks: &[f64], table: &[SweepCell], levels: &[f64]) ->
         );
         p + (q - p) * f
     };
-    let builder = contour::ContourBuilder::new(nx, ny, false);
+    // Smoothed: crossings interpolated between grid values, which the
+    // builder places at cell centres (value i at coordinate i + 0.5).
+    let builder = contour::ContourBuilder::new(nx, ny, true);
     let lines = builder.lines(&values, levels).unwrap_or_default();
     lines
         .into_iter()
@@ -218,11 +220,11 @@ pub fn contours(dvs: &[f64], ks: &[f64], table: &[SweepCell], levels: &[f64]) ->
                 .geometry()
                 .0
                 .iter()
-                .map(|ls| {
-                    ls.0.iter()
-                        .map(|c| [axis(dvs, c.x), axis(ks, c.y)])
-                        .collect()
+                .flat_map(|ls| {
+                    let pts: Vec<(f64, f64)> = ls.0.iter().map(|c| (c.x, c.y)).collect();
+                    interior_runs(&pts, nx as f64, ny as f64)
                 })
+                .map(|run| run.iter().map(|(x, y)| [axis(dvs, *x - 0.5), axis(ks, *y - 0.5)]).collect())
                 .collect();
             ContourLine {
                 level,
@@ -230,4 +232,32 @@ pub fn contours(dvs: &[f64], ks: &[f64], table: &[SweepCell], levels: &[f64]) ->
             }
         })
         .collect()
+}
+
+/// The parts of a marching-squares ring that are iso-lines. The builder
+/// pads the grid so that every ring closes: where the field is above the
+/// level at the grid's edge, the ring runs through the padding (outside the
+/// cell centres 0.5 … n − 0.5), and those stretches are not lines of equal
+/// value. `nx`, `ny` are the grid's dimensions.
+fn interior_runs(pts: &[(f64, f64)], nx: f64, ny: f64) -> Vec<Vec<(f64, f64)>> {
+    let eps = 1e-9;
+    let inside = |p: &(f64, f64)| p.0 >= 0.5 - eps && p.0 <= nx - 0.5 + eps && p.1 >= 0.5 - eps && p.1 <= ny - 0.5 + eps;
+    let mut out = Vec::new();
+    let mut cur: Vec<(f64, f64)> = Vec::new();
+    for p in pts {
+        if inside(p) {
+            if cur.last() != Some(p) {
+                cur.push(*p);
+            }
+        } else if !cur.is_empty() {
+            if cur.len() > 1 {
+                out.push(std::mem::take(&mut cur));
+            }
+            cur.clear();
+        }
+    }
+    if cur.len() > 1 {
+        out.push(cur);
+    }
+    out
 }

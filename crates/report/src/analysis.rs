@@ -42,6 +42,35 @@ pub struct Analysis {
     /// Why there is no sweep, when there is none (said in the report).
     pub sweep_absent: Option<String>,
     pub reconstructions: Vec<ContactRecon>,
+    /// "Re-run it": the counterfactual commands for this case and, when a
+    /// grid directory was given, its results.
+    pub rerun: Rerun,
+}
+
+/// What the report says about re-running the case in ATB.
+#[derive(Debug, Clone, Default)]
+pub struct Rerun {
+    /// (what it does, the command line).
+    pub commands: Vec<(String, String)>,
+    /// Why some re-runs do not apply to this case.
+    pub notes: Vec<String>,
+    pub grid: Option<atb_rerun::grid::GridResult>,
+}
+
+/// The re-run commands that apply to this case.
+pub fn rerun(file: &AouFile, name: &str, t: &atb_checks::Thresholds) -> Rerun {
+    let mut r = Rerun::default();
+    let backrest = !atb_rerun::counterfactual::seat_back(file, &[], t).is_empty();
+    let severity = atb_rerun::counterfactual::severity(file);
+    if !backrest {
+        r.notes.push("no plane title names a seat back, so there is no backrest law to replace (name the planes with --planes if one is)".into());
+    }
+    match &severity {
+        Ok(s) => r.notes.push(format!("a Δv grid scales the crash through {} (the case's own {:.2} mph)", s.carried_by, s.dv_mph)),
+        Err(e) => r.notes.push(format!("no Δv grid: {e}")),
+    }
+    r.commands = crate::rerun::commands(name, backrest, severity.is_ok());
+    r
 }
 
 /// Inches, pounds, seconds: the rod model works in the corpus units; a case
@@ -69,6 +98,7 @@ pub fn analyse(file: AouFile, source: &[u8], name: &str, opts: &Options) -> Anal
         Ok(()) => (case_sweep(&file, opts), None),
         Err(why) => (None, Some(why)),
     };
+    let rerun = rerun(&file, name, &opts.thresholds);
     Analysis {
         name: name.to_string(),
         source_lines,
@@ -77,6 +107,7 @@ pub fn analyse(file: AouFile, source: &[u8], name: &str, opts: &Options) -> Anal
         delivery,
         sweep,
         sweep_absent,
+        rerun,
         reconstructions,
     }
 }

@@ -12,6 +12,7 @@ use plotters::prelude::*;
 
 use crate::analysis::Analysis;
 
+pub mod grid;
 mod initial;
 
 /// One figure: SVG text and the data behind it.
@@ -182,6 +183,9 @@ pub fn all(a: &Analysis) -> Vec<Figure> {
     v.extend(fingerprints(a));
     v.extend(sweep_figures(a));
     v.extend(convergence(a));
+    if let Some(g) = &a.rerun.grid {
+        v.extend(grid::figures(g));
+    }
     v
 }
 

@@ -84,7 +84,7 @@ fn figure(f: &Figure) -> Markup {
 }
 
 /// plotters writes a complete SVG document; inline it without the prolog.
-fn strip_xml_decl(svg: &str) -> &str {
+pub(crate) fn strip_xml_decl(svg: &str) -> &str {
     match svg.find("<svg") {
         Some(i) => svg.get(i..).unwrap_or(svg),
         None => svg,
@@ -183,6 +183,16 @@ pub fn page(a: &Analysis, figures: &[Figure]) -> String {
                             @for fig in figures.iter().filter(|fg| fg.section == "rod_model") { (figure(fig)) }
                         }
                         None => { p { "Not drawn for this case: " (a.sweep_absent.clone().unwrap_or_default()) "." } }
+                    }
+                }
+                section class="topic" id="rerun" {
+                    h2 { "Re-run it" }
+                    p { "The paper's decisive evidence was ATB itself, re-run on the engineer's own deck with only the backrest changed. atb-audit regenerates that deck from this file's echo and writes the counterfactual decks; with your ATB (" code { "--atb" } ") it runs them and reads the results back. The rod model above is a bound, not that evidence." }
+                    @for n in &a.rerun.notes { p class="small" { (n) "." } }
+                    @for (what, cmd) in &a.rerun.commands { p { (what) ":" } pre { code { (cmd) } } }
+                    @match &a.rerun.grid {
+                        Some(g) => { h3 { "Results of the grid" } (crate::rerun::grid_section(g, &figures.iter().filter(|f| f.section == "rerun").collect::<Vec<_>>(), "data/")) }
+                        None => { p class="small" { "No grid results given: after running the grid, " code { "atb-audit report CASE --grid DIR" } " puts them here." } }
                     }
                 }
                 section class="topic" id="thresholds" {

@@ -19,6 +19,7 @@ pub mod analysis;
 pub mod figures;
 pub mod html;
 pub mod markdown;
+pub mod rerun;
 pub mod write;
 
 use std::path::PathBuf;

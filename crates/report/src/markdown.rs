@@ -164,6 +164,22 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
     for fig in figures.iter().filter(|fg| fg.section == "rod_model") {
         md_figure(&mut s, fig);
     }
+    let _ = writeln!(s, "\n## Re-run it\n");
+    for n in &a.rerun.notes {
+        let _ = writeln!(s, "{}.\n", cell(n));
+    }
+    for (what, cmd) in &a.rerun.commands {
+        let _ = writeln!(s, "{what}:\n\n```sh\n{cmd}\n```\n");
+    }
+    if let Some(g) = &a.rerun.grid {
+        let _ = writeln!(s, "### Results of the grid\n\n{}", crate::rerun::table_markdown(g));
+        for m in crate::rerun::marked(g) {
+            let _ = writeln!(s, "- {}", cell(&m));
+        }
+        for fig in figures.iter().filter(|fg| fg.section == "rerun") {
+            md_figure(&mut s, fig);
+        }
+    }
     s
 }
 

@@ -17,21 +17,8 @@ pub fn demo() -> String {
         .to_string()
 }
 
-/// `../shared/atb/corpus` (or `$ATB_CORPUS`); `None`, with a notice, when absent.
-pub fn corpus() -> Option<PathBuf> {
-    let dir = std::env::var_os("ATB_CORPUS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join("../shared/atb/corpus"));
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "NOTICE: ATB corpus not found at {}; corpus CLI tests skipped",
-            dir.display()
-        );
-        None
-    }
-}
+#[allow(unused_imports)]
+pub use atb_testkit::corpus;
 
 /// Run the binary: exit code, stdout, stderr.
 pub fn run(args: &[&str]) -> (i32, String, String) {
@@ -65,18 +52,6 @@ pub fn all_aou() -> Vec<PathBuf> {
     .iter()
     .map(|f| repo().join("fixtures").join(f))
     .collect();
-    if let Some(root) = corpus() {
-        let mut dirs = vec![root];
-        while let Some(d) = dirs.pop() {
-            for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
-                let p = e.path();
-                if p.is_dir() {
-                    dirs.push(p);
-                } else if p.extension().is_some_and(|x| x.eq_ignore_ascii_case("aou")) {
-                    out.push(p);
-                }
-            }
-        }
-    }
+    out.extend(atb_testkit::corpus_files(&["aou"]));
     out
 }
