@@ -57,6 +57,7 @@ pub use document::{
     UnparsedBlock, DEFAULT_MAX_INPUT,
 };
 pub use file::AouFile;
+pub use run::{ConvergenceFailure, CpuTime, InjuryResults, LabelledValue};
 pub use error::ReadError;
 pub use text::Span;
 pub use th::{read_time_histories, Column, Request, SeriesItem, SeriesKind, TimeSeries};

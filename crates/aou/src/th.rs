@@ -121,6 +121,43 @@ pub enum SeriesItem {
     },
 }
 
+
+impl SeriesItem {
+    /// `point on 5 H (In GRND Reference)`, `P on CT in LT`,
+    /// `panel 2 Floor_2 vs RF`.
+    pub fn label(&self) -> String {
+        match self {
+            SeriesItem::Point {
+                segment,
+                segment_name,
+                frame,
+                ..
+            } => format!("point on {segment} {segment_name} ({frame})"),
+            SeriesItem::Segment {
+                segment,
+                segment_name,
+                frame,
+            } => format!("segment {segment} {segment_name} ({frame})"),
+            SeriesItem::Joint { joint, name } => format!("joint {joint} {name}"),
+            SeriesItem::JointForce {
+                name,
+                on,
+                reference,
+                ..
+            } => format!("{name} on {on} in {reference}"),
+            SeriesItem::PlaneContact {
+                panel,
+                panel_name,
+                segment_name,
+                ..
+            } => format!("panel {panel} {panel_name} vs {segment_name}"),
+            SeriesItem::Body { label }
+            | SeriesItem::BeltPoint { label }
+            | SeriesItem::Other { label } => label.clone(),
+        }
+    }
+}
+
 /// A column: its name and unit as the file states them, and the item it
 /// belongs to (index into `items`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -1030,6 +1067,18 @@ fn read_rows(s: &mut TimeSeries, layout: &Layout, body: &Body<'_>, warnings: &mu
 /// A fixed-layout row: `F9.3` time, then `items` × `per_item` fields
 /// (blank columns to skip, width). Falls back to blank-separated numbers
 /// when the columns are shifted but the count is right.
+/// A printed value times its heading's scale (`10**2`), as the decimal the
+/// print means: 1.067 × 100 is 106.7, not 106.69999999999999.
+fn scaled(v: f64, scale: f64) -> f64 {
+    if scale == 1.0 || v == 0.0 || !v.is_finite() {
+        return v * scale;
+    }
+    let x = v * scale;
+    let digits = 12 - x.abs().log10().floor() as i32;
+    let m = 10f64.powi(digits);
+    (x * m).round() / m
+}
+
 fn read_fixed_row(
     b: &[u8],
     per_item: &[(usize, usize)],
@@ -1052,7 +1101,7 @@ fn read_fixed_row(
             }
             let f = b.get(at.min(b.len())..end.min(b.len())).unwrap_or(&[]);
             match field_real(f) {
-                Ok(v) => vals.push(v * scale.get(k).copied().unwrap_or(1.0)),
+                Ok(v) => vals.push(scaled(v, scale.get(k).copied().unwrap_or(1.0))),
                 Err(_) => {
                     fixed_ok = false;
                     break 'outer;
@@ -1070,7 +1119,7 @@ fn read_fixed_row(
             v.into_iter()
                 .skip(1)
                 .enumerate()
-                .map(|(i, x)| x * scale.get(i % per_item.len().max(1)).copied().unwrap_or(1.0))
+                .map(|(i, x)| scaled(x, scale.get(i % per_item.len().max(1)).copied().unwrap_or(1.0)))
                 .collect(),
         )),
         Ok(v) => Err(format!(

@@ -35,25 +35,30 @@ pub fn options(
     })
 }
 
-pub fn run(
+/// Read, attach the deck, audit: one file's checklist (and the file, for
+/// citing its lines).
+pub fn audit_one(
     path: &Path,
     claimed_dv: Option<&str>,
     config: Option<&Path>,
     deck: Option<&Path>,
-    format: CheckFormat,
-    out: &mut dyn Write,
-) -> Result<u8, Fatal> {
+) -> Result<(Checklist, atb_aou::AouFile), Fatal> {
     let mut opts = options(path, claimed_dv, config)?;
     let mut file = atb_aou::read_path(path)?;
     crate::input_deck::attach(&mut file, &mut opts, path, deck)?;
     let list = atb_checks::audit(&file, &opts);
+    Ok((list, file))
+}
+
+/// Print a checklist; 1 when an item failed.
+pub fn print(list: &Checklist, file: &atb_aou::AouFile, format: CheckFormat, out: &mut dyn Write) -> Result<u8, Fatal> {
     match format {
         CheckFormat::Json => {
-            serde_json::to_writer_pretty(&mut *out, &list)?;
+            serde_json::to_writer_pretty(&mut *out, list)?;
             writeln!(out)?;
         }
-        CheckFormat::Md => markdown(&list, &file, out)?,
-        CheckFormat::Text => text(&list, out, std::io::stdout().is_terminal())?,
+        CheckFormat::Md => markdown(list, file, out)?,
+        CheckFormat::Text => text(list, out, std::io::stdout().is_terminal())?,
     }
     Ok(if list.count(Status::Fail) > 0 { 1 } else { 0 })
 }

@@ -9,6 +9,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 
 mod check;
+mod compare_cmd;
 mod deck_cmd;
 mod dump;
 mod dynamics;
@@ -56,6 +57,9 @@ enum Command {
         /// The input deck the run was made from (default: the .LIN/.ain beside the file with its stem).
         #[arg(long)]
         deck: Option<std::path::PathBuf>,
+        /// Files audited at a time (0: one per core).
+        #[arg(long, default_value_t = 0)]
+        jobs: usize,
         #[arg(long, value_enum, default_value = "text")]
         format: check::CheckFormat,
     },
@@ -77,6 +81,9 @@ enum Command {
         /// A counterfactual grid of this case (atb-audit counterfactual … -o DIR), for the "Re-run it" section.
         #[arg(long)]
         grid: Option<std::path::PathBuf>,
+        /// Cases audited at a time in a batch (0: one per core).
+        #[arg(long, default_value_t = 0)]
+        jobs: usize,
         /// Open index.html when done.
         #[arg(long)]
         open: bool,
@@ -199,6 +206,16 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Compare two runs (outputs or decks): inputs by meaning, outputs channel by channel. Exit 1 when they differ.
+    Compare {
+        a: std::path::PathBuf,
+        b: std::path::PathBuf,
+        #[arg(long, value_enum, default_value = "text")]
+        format: compare_cmd::CompareFormat,
+        /// Write to this file instead of stdout.
+        #[arg(short, long)]
+        output: Option<std::path::PathBuf>,
+    },
     /// Print time-history series: a list, or one unit as CSV (one header row naming units).
     Series {
         /// A .aou file (embedded tables and companion .tNN files) or a .tNN file.
@@ -210,6 +227,15 @@ enum Command {
         #[arg(long)]
         csv: bool,
     },
+}
+
+/// Run `work` on a pool of `jobs` threads (0: rayon's default, one per
+/// core, or `RAYON_NUM_THREADS`).
+pub fn with_jobs<T: Send>(jobs: usize, work: impl FnOnce() -> T + Send) -> T {
+    match rayon::ThreadPoolBuilder::new().num_threads(jobs).build() {
+        Ok(pool) => pool.install(work),
+        Err(_) => work(),
+    }
 }
 
 /// A failure that ends the command with exit code 2 and a one-line message.
@@ -232,33 +258,33 @@ fn main() -> ExitCode {
             claimed_dv,
             config,
             deck,
+            jobs,
             format,
         } => {
-            // Every file in turn; the exit code is the worst (1 if any fails).
-            let mut worst = Ok(0);
+            // Every file audited (in parallel), printed in order; the exit
+            // code is the worst (1 if any fails; 2 at the first unreadable).
             if deck.is_some() && files.len() > 1 {
-                worst = Err(Fatal("check: --deck names the deck of one file; with several, each file's deck is found beside it".into()));
-            }
-            for file in &files {
-                if worst.is_err() {
-                    break;
-                }
-                match check::run(
-                    file,
-                    claimed_dv.as_deref(),
-                    config.as_deref(),
-                    deck.as_deref(),
-                    format,
-                    &mut out,
-                ) {
-                    Ok(c) => worst = worst.map(|w: u8| w.max(c)),
-                    Err(e) => {
-                        worst = Err(e);
-                        break;
+                Err(Fatal("check: --deck names the deck of one file; with several, each file's deck is found beside it".into()))
+            } else {
+                let results = with_jobs(jobs, || {
+                    use rayon::prelude::*;
+                    files
+                        .par_iter()
+                        .map(|f| check::audit_one(f, claimed_dv.as_deref(), config.as_deref(), deck.as_deref()))
+                        .collect::<Vec<_>>()
+                });
+                let mut worst = Ok(0);
+                for r in results {
+                    match r.and_then(|(list, file)| check::print(&list, &file, format, &mut out)) {
+                        Ok(c) => worst = worst.map(|w: u8| w.max(c)),
+                        Err(e) => {
+                            worst = Err(e);
+                            break;
+                        }
                     }
                 }
+                worst
             }
-            worst
         }
         Command::Report {
             inputs,
@@ -267,6 +293,7 @@ fn main() -> ExitCode {
             config,
             deck,
             grid,
+            jobs,
             open,
             force,
         } => report::run(
@@ -274,6 +301,7 @@ fn main() -> ExitCode {
                 inputs: &inputs,
                 deck: deck.as_deref(),
                 grid: grid.as_deref(),
+                jobs,
                 output: output.as_deref(),
                 claimed_dv: claimed_dv.as_deref(),
                 config: config.as_deref(),
@@ -343,6 +371,7 @@ fn main() -> ExitCode {
             },
             &mut out,
         ),
+        Command::Compare { a, b, format, output } => compare_cmd::run(&a, &b, format, output.as_deref(), &mut out),
         Command::Grid { dir, output, force } => rerun_cmd::grid(&dir, output.as_deref(), force, &mut out),
         Command::Series { file, unit, csv } => series::run(&file, unit, csv, &mut out),
     };

@@ -17,6 +17,8 @@ pub struct Args<'a> {
     pub deck: Option<&'a Path>,
     /// A counterfactual grid of this case, for the "Re-run it" section.
     pub grid: Option<&'a Path>,
+    /// Cases at a time in a batch (0: one per core).
+    pub jobs: usize,
     pub output: Option<&'a Path>,
     pub claimed_dv: Option<&'a str>,
     pub config: Option<&'a Path>,
@@ -119,28 +121,44 @@ pub fn run(args: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
     } else {
         None
     };
-    let mut all = Files::default();
-    let mut rows = Vec::new();
+    // Names first (in order), then the cases in parallel, then the pages in
+    // order: the output does not depend on which core finished first.
     let mut used_names: Vec<String> = Vec::new();
     for p in &files {
-        if let Some(b) = &bar {
-            b.set_message(p.display().to_string());
-        }
         let mut sub = format!("{}-audit", stem(p));
         while used_names.contains(&sub) {
             sub.push('_');
         }
-        used_names.push(sub.clone());
-        let o = Options {
-            file_name: p.display().to_string(),
-            ..opts.clone()
-        };
-        match one(p, None, None, &o) {
+        used_names.push(sub);
+    }
+    let work = || -> Vec<Result<(Files, atb_checks::Checklist), Fatal>> {
+        use rayon::prelude::*;
+        files
+            .par_iter()
+            .map(|p| {
+                let o = Options {
+                    file_name: p.display().to_string(),
+                    ..opts.clone()
+                };
+                let r = one(p, None, None, &o);
+                if let Some(b) = &bar {
+                    b.set_message(p.display().to_string());
+                    b.inc(1);
+                }
+                r
+            })
+            .collect()
+    };
+    let results = crate::with_jobs(args.jobs, work);
+    let mut all = Files::default();
+    let mut rows = Vec::new();
+    for ((p, sub), r) in files.iter().zip(&used_names).zip(results) {
+        match r {
             Ok((report, list)) => {
                 for (rel, bytes) in report.0 {
-                    all.0.push((PathBuf::from(&sub).join(rel), bytes));
+                    all.0.push((PathBuf::from(sub).join(rel), bytes));
                 }
-                rows.push(Row::ok(p, &sub, &list));
+                rows.push(Row::ok(p, sub, &list));
             }
             Err(Fatal(msg)) => rows.push(Row {
                 file: p.display().to_string(),
@@ -151,9 +169,6 @@ pub fn run(args: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
                 stiffness: String::new(),
                 error: Some(msg),
             }),
-        }
-        if let Some(b) = &bar {
-            b.inc(1);
         }
     }
     if let Some(b) = bar {

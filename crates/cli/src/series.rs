@@ -38,35 +38,7 @@ pub fn load(path: &Path) -> Result<Vec<TimeSeries>, Fatal> {
 }
 
 pub fn item_label(item: &SeriesItem) -> String {
-    match item {
-        SeriesItem::Point {
-            segment,
-            segment_name,
-            frame,
-            ..
-        } => format!("point on {segment} {segment_name} ({frame})"),
-        SeriesItem::Segment {
-            segment,
-            segment_name,
-            frame,
-        } => format!("segment {segment} {segment_name} ({frame})"),
-        SeriesItem::Joint { joint, name } => format!("joint {joint} {name}"),
-        SeriesItem::JointForce {
-            name,
-            on,
-            reference,
-            ..
-        } => format!("{name} on {on} in {reference}"),
-        SeriesItem::PlaneContact {
-            panel,
-            panel_name,
-            segment_name,
-            ..
-        } => format!("panel {panel} {panel_name} vs {segment_name}"),
-        SeriesItem::Body { label }
-        | SeriesItem::BeltPoint { label }
-        | SeriesItem::Other { label } => label.clone(),
-    }
+    item.label()
 }
 
 fn csv_field(s: &str) -> String {

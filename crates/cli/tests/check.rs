@@ -33,6 +33,7 @@ fn sled_fails_with_exit_1_and_json_schema() {
             "function.example_fingerprint",
             "function.title_value",
             "integration.convergence",
+            "integration.step_adequacy",
             "run.completed",
             "geometry.planes",
             "geometry.initial_contact",
@@ -56,16 +57,22 @@ fn sled_fails_with_exit_1_and_json_schema() {
     // sled.ain lies beside sledout.aou: the echo matches it.
     let deck = items.iter().find(|i| i["id"] == "deck.echo_matches").unwrap();
     assert_eq!(deck["status"], "pass", "{}", deck["summary"]);
-    assert!(deck["summary"].as_str().unwrap().starts_with("sled.ain: all 2211 values agree"), "{}", deck["summary"]);
+    assert!(deck["summary"].as_str().unwrap().starts_with("sled.ain: all 2204 values agree"), "{}", deck["summary"]);
     assert_eq!(v["companion_files"].as_array().unwrap().last().unwrap(), "sled.ain");
 }
 
 #[test]
 fn case_without_fail_exits_0_and_text_has_no_colour_when_piped() {
-    let Some(c) = corpus() else { return };
-    let (code, out, err) = run(&["check", c.join("2657/2657_4.aou").to_str().unwrap()]);
+    let car = repo().join("fixtures/struck-by-segment-car.aou");
+    let (code, out, err) = run(&["check", car.to_str().unwrap()]);
     assert_eq!(code, 0, "{out}{err}");
     assert!(!out.contains('\x1b'));
+    assert!(out.contains("PASS  integration.step_adequacy"), "{out}");
+    // 2657_4's feet unload on a branch too stiff for its HMAX: exit 1.
+    let Some(c) = corpus() else { return };
+    let (code, out, err) = run(&["check", c.join("2657/2657_4.aou").to_str().unwrap()]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(out.contains("FAIL  integration.step_adequacy"), "{out}");
     assert!(out.contains("WARN  integration.convergence"), "{out}");
 }
 

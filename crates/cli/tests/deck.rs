@@ -63,7 +63,7 @@ fn deck_regenerates_the_input_with_a_side_report() {
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("values the echo does not show are listed in"), "{out}");
     let side = std::fs::read_to_string(d.join("2657_4.LIN.defaults.md")).unwrap();
-    assert!(side.contains("Read back, the deck agrees with the echo in 1687 values (0 differences)."), "{side}");
+    assert!(side.contains("Read back, the deck agrees with the echo in 1680 values (0 differences)."), "{side}");
     assert!(side.contains("| B.1 | NFBOD | 0 | not printed by the echo |"), "{side}");
     // The real deck beside the output: every difference explained.
     assert!(side.contains("## Against the real deck 2657_4.LIN"), "{side}");

@@ -131,10 +131,90 @@ impl Cmp {
         });
     }
 
+    /// An item one side has and the other has not.
+    fn presence(&mut self, card: &str, in_deck: bool, span: Span) {
+        self.out.compared += 1;
+        let (d, e) = if in_deck { ("present", "absent") } else { ("absent", "present") };
+        self.out.differences.push(Difference {
+            card: card.into(),
+            field: "card".into(),
+            deck: d.into(),
+            echo: e.into(),
+            tolerance: 0.0,
+            deck_span: if in_deck { span } else { Span::default() },
+            echo_span: if in_deck { Span::default() } else { span },
+        });
+    }
+
+    /// Match two lists by `key`; items only one side has are differences.
+    fn pairs<'a, T, K: PartialEq>(
+        &mut self,
+        a: &'a [T],
+        b: &'a [T],
+        key: impl Fn(&T) -> K,
+        name: impl Fn(&T) -> (String, Span),
+    ) -> Vec<(&'a T, &'a T)> {
+        let mut both = Vec::new();
+        for p in pair_by(a, b, key) {
+            match p {
+                Pair::Both(x, y) => both.push((x, y)),
+                Pair::OnlyA(x) => {
+                    let (card, span) = name(x);
+                    self.presence(&card, true, span);
+                }
+                Pair::OnlyB(y) => {
+                    let (card, span) = name(y);
+                    self.presence(&card, false, span);
+                }
+            }
+        }
+        both
+    }
+
     fn count(&mut self, card: &str, d: usize, e: usize, ds: Span, es: Span) -> bool {
         self.int(card, "count", d as i64, e as i64, ds, es);
         d == e
     }
+}
+
+/// Items of two lists matched by a key (the n-th occurrence of a key with
+/// the n-th), in the first list's order, then what only the second has.
+enum Pair<'a, T> {
+    Both(&'a T, &'a T),
+    OnlyA(&'a T),
+    OnlyB(&'a T),
+}
+
+fn pair_by<'a, T, K: PartialEq>(a: &'a [T], b: &'a [T], key: impl Fn(&T) -> K) -> Vec<Pair<'a, T>> {
+    let keyed = |xs: &'a [T]| -> Vec<(K, usize, &'a T)> {
+        let mut out: Vec<(K, usize, &'a T)> = Vec::new();
+        for x in xs {
+            let k = key(x);
+            let n = out.iter().filter(|(j, _, _)| *j == k).count();
+            out.push((k, n, x));
+        }
+        out
+    };
+    let (ka, kb) = (keyed(a), keyed(b));
+    let mut used = vec![false; kb.len()];
+    let mut out = Vec::new();
+    for (k, n, x) in &ka {
+        match kb.iter().position(|(j, m, _)| j == k && m == n) {
+            Some(i) => {
+                if let (Some(u), Some((_, _, y))) = (used.get_mut(i), kb.get(i)) {
+                    *u = true;
+                    out.push(Pair::Both(*x, *y));
+                }
+            }
+            None => out.push(Pair::OnlyA(*x)),
+        }
+    }
+    for ((_, _, y), u) in kb.iter().zip(&used) {
+        if !u {
+            out.push(Pair::OnlyB(*y));
+        }
+    }
+    out
 }
 
 const F3: f64 = 5e-4;
@@ -154,6 +234,14 @@ pub fn deck_vs_echo(deck: &Cards, echo: &Cards) -> Comparison {
 /// [`crate::echo::explain`]).
 pub fn regenerated_vs_deck(deck: &Cards, regenerated: &Cards) -> Comparison {
     run(Cmp { out: Comparison::default(), decks: true }, deck, regenerated)
+}
+
+/// Two runs' cards of the same kind (two echoes, or two decks): every
+/// value that differs, items matched by meaning (segments and joints by
+/// index, planes, ellipsoids and functions by number, contacts by their
+/// plane or segment pair), with what only one side has.
+pub fn cards(a: &Cards, b: &Cards) -> Comparison {
+    run(Cmp { out: Comparison::default(), decks: true }, a, b)
 }
 
 fn run(mut c: Cmp, deck: &Cards, echo: &Cards) -> Comparison {
@@ -204,15 +292,15 @@ fn nalgebra_norm(v: [f64; 3]) -> f64 {
 }
 
 fn bcards(c: &mut Cmp, d: &Cards, e: &Cards) {
-    let span = |x: &Cards| x.subject.as_ref().map(|s| s.span).unwrap_or_default();
     if let (Some(a), Some(b)) = (&d.subject, &e.subject) {
         c.text("B.1", "title", &a.title, &b.title, a.span, b.span);
         if c.decks {
             c.int("B.1", "NFBOD", a.nfbod, b.nfbod, a.span, b.span);
         }
     }
-    if c.count("B.2 segments", d.segments.len(), e.segments.len(), span(d), span(e)) {
-        for (a, b) in d.segments.iter().zip(&e.segments) {
+    {
+        let name = |g: &atb_model::Segment| (format!("B.2 segment {} {}", g.index, g.symbol.trim()), g.span);
+        for (a, b) in c.pairs(&d.segments, &e.segments, |g| g.index, name) {
             let card = format!("B.2 segment {} {}", a.index, a.symbol.trim());
             c.text(&card, "symbol", &a.symbol, &b.symbol, a.span, b.span);
             c.num(&card, "weight", a.weight, b.weight, F3, a.span, b.span);
@@ -225,8 +313,9 @@ fn bcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             }
         }
     }
-    if c.count("B.3 joints", d.joints.len(), e.joints.len(), span(d), span(e)) {
-        for (a, b) in d.joints.iter().zip(&e.joints) {
+    {
+        let name = |j: &atb_model::Joint| (format!("B.3 joint {} {}", j.index, j.symbol.trim()), j.span);
+        for (a, b) in c.pairs(&d.joints, &e.joints, |j| j.index, name) {
             let card = format!("B.3 joint {} {}", a.index, a.symbol.trim());
             c.text(&card, "symbol", &a.symbol, &b.symbol, a.span, b.span);
             c.int(&card, "JNT", a.parent, b.parent, a.span, b.span);
@@ -345,8 +434,9 @@ fn dcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             c.int("D.1", name, x, y, a.span, b.span);
         }
     }
-    if c.count("D.2 planes", d.planes.len(), e.planes.len(), Span::default(), Span::default()) {
-        for (a, b) in d.planes.iter().zip(&e.planes) {
+    {
+        let name = |p: &atb_model::Plane| (format!("D.2 plane {} {}", p.number, p.name.trim()), p.span);
+        for (a, b) in c.pairs(&d.planes, &e.planes, |p| p.number, name) {
             let card = format!("D.2 plane {}", a.number);
             c.int(&card, "number", a.number, b.number, a.span, b.span);
             c.text(&card, "title", &a.name, &b.name, a.span, b.span);
@@ -356,8 +446,9 @@ fn dcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             }
         }
     }
-    if c.count("D.5 ellipsoids", d.ellipsoids.len(), e.ellipsoids.len(), Span::default(), Span::default()) {
-        for (a, b) in d.ellipsoids.iter().zip(&e.ellipsoids) {
+    {
+        let name = |x: &atb_model::d::AdditionalEllipsoid| (format!("D.5 ellipsoid {}", x.number), x.span);
+        for (a, b) in c.pairs(&d.ellipsoids, &e.ellipsoids, |x| x.number, name) {
             let card = format!("D.5 ellipsoid {}", a.number);
             c.int(&card, "number", a.number, b.number, a.span, b.span);
             c.v3(&card, "semi-axes", a.semiaxes, b.semiaxes, F3, a.span, b.span);
@@ -402,10 +493,8 @@ fn function_parts(f: &ForceFunction) -> Vec<&FunctionPart> {
 }
 
 fn ecards(c: &mut Cmp, d: &Cards, e: &Cards) {
-    if !c.count("E functions", d.functions.len(), e.functions.len(), Span::default(), Span::default()) {
-        return;
-    }
-    for (a, b) in d.functions.iter().zip(&e.functions) {
+    let name = |f: &ForceFunction| (format!("E function {} {:?}", f.number, f.title), f.span);
+    for (a, b) in c.pairs(&d.functions, &e.functions, |f| f.number, name) {
         let card = format!("E function {}", a.number);
         c.int(&card, "number", a.number, b.number, a.span, b.span);
         // The echo prints the 20-character title.
@@ -445,9 +534,11 @@ fn ecards(c: &mut Cmp, d: &Cards, e: &Cards) {
 }
 
 fn fcards(c: &mut Cmp, d: &Cards, e: &Cards) {
-    if c.count("F.1 plane contacts", d.plane_contacts.len(), e.plane_contacts.len(), Span::default(), Span::default()) {
-        for (k, (a, b)) in d.plane_contacts.iter().zip(&e.plane_contacts).enumerate() {
-            let card = format!("F.1.b contact {} (plane {} vs segment {})", k + 1, a.plane, a.contact_segment);
+    {
+        let key = |p: &atb_model::PlaneContact| (p.plane, p.contact_segment, p.ellipsoid.abs());
+        let name = |p: &atb_model::PlaneContact| (format!("F.1.b plane {} vs segment {} (ellipsoid {})", p.plane, p.contact_segment, p.ellipsoid), p.span);
+        for (a, b) in c.pairs(&d.plane_contacts, &e.plane_contacts, key, name) {
+            let card = format!("F.1.b plane {} vs segment {}", a.plane, a.contact_segment);
             c.int(&card, "plane", a.plane, b.plane, a.span, b.span);
             c.int(&card, "plane's segment", a.attached_segment, b.attached_segment, a.span, b.span);
             c.int(&card, "contacting segment", a.contact_segment, b.contact_segment, a.span, b.span);
@@ -460,9 +551,11 @@ fn fcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             c.int(&card, "NOUT", i64::from(a.output == 1), i64::from(b.output == 1), a.span, b.span);
         }
     }
-    if c.count("F.3 segment contacts", d.segment_contacts.len(), e.segment_contacts.len(), Span::default(), Span::default()) {
-        for (k, (a, b)) in d.segment_contacts.iter().zip(&e.segment_contacts).enumerate() {
-            let card = format!("F.3.b contact {} (segment {} vs {})", k + 1, a.segment, a.contact_segment);
+    {
+        let key = |p: &atb_model::SegmentContact| (p.segment, p.contact_segment, p.ellipsoid.abs(), p.other_ellipsoid.abs());
+        let name = |p: &atb_model::SegmentContact| (format!("F.3.b segment {} vs segment {}", p.segment, p.contact_segment), p.span);
+        for (a, b) in c.pairs(&d.segment_contacts, &e.segment_contacts, key, name) {
+            let card = format!("F.3.b segment {} vs segment {}", a.segment, a.contact_segment);
             c.int(&card, "segment", a.segment, b.segment, a.span, b.span);
             c.int(&card, "ellipsoid", a.ellipsoid, b.ellipsoid, a.span, b.span);
             c.int(&card, "other segment", a.contact_segment, b.contact_segment, a.span, b.span);

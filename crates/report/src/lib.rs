@@ -16,6 +16,7 @@
 //! ```
 
 pub mod analysis;
+pub mod compare;
 pub mod figures;
 pub mod html;
 pub mod markdown;

@@ -14,6 +14,7 @@ pub mod function_title_value;
 pub mod geometry_initial_contact;
 pub mod geometry_planes;
 pub mod integration_convergence;
+pub mod integration_step_adequacy;
 pub mod joint_lumbar_shear;
 pub mod pulse_delta_v;
 pub mod reconstruct_contact_force;
@@ -22,7 +23,7 @@ pub mod subject_summary;
 
 pub type Check = fn(&Ctx<'_>) -> Item;
 
-pub const ALL: [Check; 14] = [
+pub const ALL: [Check; 15] = [
     deck_echo_matches::check,
     subject_summary::check,
     pulse_delta_v::check,
@@ -32,6 +33,7 @@ pub const ALL: [Check; 14] = [
     function_example_fingerprint::check,
     function_title_value::check,
     integration_convergence::check,
+    integration_step_adequacy::check,
     run_completed::check,
     geometry_planes::check,
     geometry_initial_contact::check,
