@@ -57,10 +57,10 @@ pub use document::{
     UnparsedBlock, DEFAULT_MAX_INPUT,
 };
 pub use file::AouFile;
-pub use run::{ConvergenceFailure, CpuTime, InjuryResults, LabelledValue};
+pub use run::{ConvergenceFailure, CpuTime, InjuryResults, LabelledValue, PrintedHic};
 pub use error::ReadError;
 pub use text::Span;
-pub use th::{read_time_histories, Column, Request, SeriesItem, SeriesKind, TimeSeries};
+pub use th::{read_time_histories, ChannelPeak, Column, Request, SeriesItem, SeriesKind, TimeSeries};
 
 /// Read a file from disk (see [`read`]) with the companion `.tNN` files
 /// its run-files section announces, when they are beside it.

@@ -114,6 +114,67 @@ pub struct InjuryResults {
     pub span: Span,
 }
 
+/// The numbers of a printed line (`HIC =  0.0431  Time duration =  1.500
+/// TO  38.000 msec` → 0.0431, 1.5, 38).
+fn numbers_in(text: &str) -> Vec<f64> {
+    text.split(|c: char| c.is_whitespace() || c == '=')
+        .filter_map(|w| w.parse::<f64>().ok())
+        .collect()
+}
+
+/// The HIC ATB's postprocessor printed, with its window.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PrintedHic {
+    pub value: f64,
+    pub start_ms: f64,
+    pub end_ms: f64,
+    pub span: Span,
+}
+
+impl InjuryResults {
+    fn line(&self, starts: &str) -> Option<(Span, Vec<f64>)> {
+        self.lines
+            .iter()
+            .find(|(_, t)| t.trim_start().starts_with(starts))
+            .map(|(s, t)| (*s, numbers_in(t.split_once('=').map(|x| x.1).unwrap_or(t))))
+    }
+
+    /// `HIC = v  Time duration = a TO b msec`.
+    pub fn hic(&self) -> Option<PrintedHic> {
+        let (span, v) = self.line("HIC =")?;
+        match v.as_slice() {
+            [value, start, end, ..] => Some(PrintedHic { value: *value, start_ms: *start, end_ms: *end, span }),
+            _ => None,
+        }
+    }
+
+    /// `HSI = v`.
+    pub fn hsi(&self) -> Option<(f64, Span)> {
+        let (span, v) = self.line("HSI =")?;
+        v.first().map(|x| (*x, span))
+    }
+
+    /// `Max  head resultant = v G's at t msec`: (G, ms, span).
+    pub fn max_resultant(&self) -> Option<(f64, f64, Span)> {
+        let (span, v) = self.line("Max")?;
+        match v.as_slice() {
+            [g, t, ..] => Some((*g, *t, span)),
+            _ => None,
+        }
+    }
+
+    /// `H.12  2  0  1` on the postprocessor control page: the H.1 point of
+    /// HIC and HSI (1-based), the CSI point and the body number.
+    pub fn controls(&self) -> Option<([i64; 3], Span)> {
+        let (span, t) = self.lines.iter().find(|(_, t)| t.trim_start().starts_with("H.12"))?;
+        let v: Vec<i64> = t.split_whitespace().skip(1).filter_map(|w| w.parse().ok()).collect();
+        match v.as_slice() {
+            [a, b, c, ..] => Some(([*a, *b, *c], *span)),
+            _ => None,
+        }
+    }
+}
+
 /// One row of the elapsed CPU table.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CpuRow {

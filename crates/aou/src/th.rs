@@ -158,6 +158,20 @@ impl SeriesItem {
     }
 }
 
+/// The peak of one printed channel.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ChannelPeak {
+    /// The item's label (`P on CT in LT`).
+    pub item: String,
+    pub column: String,
+    pub unit: String,
+    /// Largest magnitude, and the signed value there.
+    pub peak: f64,
+    pub signed: f64,
+    pub time_ms: f64,
+    pub span: Span,
+}
+
 /// A column: its name and unit as the file states them, and the item it
 /// belongs to (index into `items`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -221,6 +235,28 @@ impl TimeSeries {
         self.column(item, name)
             .and_then(|c| self.values.get(c))
             .map(|v| v.as_slice())
+    }
+
+    /// Every column's peak: the largest magnitude, its signed value, time
+    /// and row (the front end's max-values table).
+    pub fn peaks(&self) -> Vec<ChannelPeak> {
+        self.columns
+            .iter()
+            .enumerate()
+            .filter_map(|(c, col)| {
+                let v = self.values.get(c)?;
+                let (k, x) = v.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
+                Some(ChannelPeak {
+                    item: col.item.and_then(|i| self.items.get(i)).map(|i| i.label()).unwrap_or_default(),
+                    column: col.name.clone(),
+                    unit: col.unit.clone(),
+                    peak: x.abs(),
+                    signed: *x,
+                    time_ms: self.time_ms.get(k).copied().unwrap_or(f64::NAN),
+                    span: self.rows.get(k).copied().unwrap_or(self.source.span),
+                })
+            })
+            .collect()
     }
 
     /// Row index at time `t_ms` (exact match as printed).

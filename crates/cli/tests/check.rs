@@ -38,6 +38,7 @@ fn sled_fails_with_exit_1_and_json_schema() {
             "geometry.planes",
             "geometry.initial_contact",
             "joint.lumbar_shear",
+            "injury.hic",
             "reconstruct.contact_force"
         ]
     );

@@ -163,6 +163,26 @@ impl DeckCursor {
     pub fn new(lines: Vec<DeckLine>, name: &str) -> Self {
         DeckCursor { lines, pos: 0, records: Vec::new(), name: name.to_string() }
     }
+
+    /// The most values the rest of the deck can hold (every value takes at
+    /// least one column): a READ asking for more is cut short, and is
+    /// refused before anything is sized by the count.
+    pub fn room(&self) -> usize {
+        self.lines.iter().skip(self.pos).map(|l| l.text.len() + 1).sum()
+    }
+
+    /// Refuse a READ of `n` values the deck cannot hold.
+    pub fn check_room(&self, card: &str, n: usize) -> Result<(), DeckError> {
+        let room = self.room();
+        if n > room {
+            return Err(DeckError::Truncated {
+                file: self.name.clone(),
+                card: card.to_string(),
+                expected: format!("{n} value(s), more than the {room} columns left in the deck"),
+            });
+        }
+        Ok(())
+    }
 }
 
 /// A card as it was read: its label, the deck line it started on and how
@@ -287,6 +307,7 @@ impl Source for ListSource {
     }
 
     fn read(&mut self, card: &str, fmt: &str, n: usize) -> Result<Vec<Val>, DeckError> {
+        self.cur.check_room(card, n)?;
         let kinds = Format::parse(fmt).kinds(n);
         let first_line = self.cur.pos;
         let mut out: Vec<Val> = Vec::with_capacity(n);
@@ -419,6 +440,7 @@ impl Source for FixedSource {
     }
 
     fn read(&mut self, card: &str, fmt: &str, n: usize) -> Result<Vec<Val>, DeckError> {
+        self.cur.check_room(card, n)?;
         let steps = Format::parse(fmt).steps(n);
         let first = self.cur.pos;
         let mut line = self.cur.lines.get(self.cur.pos).cloned().ok_or_else(|| DeckError::Truncated {

@@ -98,3 +98,20 @@ fn mutated_decks_never_panic() {
         assert!(ok > 50 && err > 50, "ok {ok}, err {err}");
     }
 }
+
+/// Found by the fuzz target: counts whose sum overflows, and counts far
+/// beyond what the deck holds, are errors, not panics or huge allocations.
+#[test]
+fn huge_counts_are_errors() {
+    let Some(c) = atb_testkit::corpus() else { return };
+    let text = std::fs::read_to_string(c.join("2657/2657_4.LIN")).unwrap();
+    let f3a = text.lines().find(|l| l.contains("CARD F.3.a")).unwrap();
+    let big = "9223372036854775807";
+    let huge = text.replacen(f3a, &format!("{big}    {big}    2    2    2    3    1    2    2    0    1    2    3    0    0    CARD F.3.a"), 1);
+    let e = atb_deck::read(huge.as_bytes(), "huge.LIN").unwrap_err().to_string();
+    assert!(e.contains("huge.LIN"), "{e}");
+    // A table of 10^15 points (E.4.a of function 4).
+    let npi = text.replacen("5    CARD E.4.a", "1000000000000000    CARD E.4.a", 1);
+    let e = atb_deck::read(npi.as_bytes(), "npi.LIN").unwrap_err().to_string();
+    assert!(e.contains("card E.4.b") && e.contains("more than the"), "{e}");
+}

@@ -24,6 +24,7 @@
 //! ```
 
 pub mod closed_form;
+pub mod injury;
 pub mod iso18571;
 pub mod law;
 pub mod model;

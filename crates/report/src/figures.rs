@@ -139,6 +139,31 @@ fn csv_header(cols: &[String]) -> String {
         .join(",")
 }
 
+/// The corner of the plot a legend covers the fewest points in (a box of
+/// 45 % of the width and 30 % of the height).
+fn emptiest_corner(pts: &[(f64, f64)], x: std::ops::Range<f64>, y: std::ops::Range<f64>) -> SeriesLabelPosition {
+    let (w, h) = (x.end - x.start, y.end - y.start);
+    let count = |left: bool, top: bool| {
+        pts.iter()
+            .filter(|(px, py)| {
+                let fx = (px - x.start) / w;
+                let fy = (py - y.start) / h;
+                (if left { fx < 0.45 } else { fx > 0.55 }) && (if top { fy > 0.7 } else { fy < 0.3 })
+            })
+            .count()
+    };
+    [
+        (SeriesLabelPosition::UpperRight, count(false, true)),
+        (SeriesLabelPosition::UpperLeft, count(true, true)),
+        (SeriesLabelPosition::LowerRight, count(false, false)),
+        (SeriesLabelPosition::LowerLeft, count(true, false)),
+    ]
+    .into_iter()
+    .min_by_key(|c| c.1)
+    .map(|c| c.0)
+    .unwrap_or(SeriesLabelPosition::UpperRight)
+}
+
 /// The legend box every figure uses.
 fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, pos: SeriesLabelPosition) -> DrawResult {
     c.configure_series_labels()
@@ -183,6 +208,7 @@ pub fn all(a: &Analysis) -> Vec<Figure> {
     v.extend(fingerprints(a));
     v.extend(sweep_figures(a));
     v.extend(convergence(a));
+    v.extend(head_resultant(a));
     if let Some(g) = &a.rerun.grid {
         v.extend(grid::figures(g));
     }
@@ -979,6 +1005,62 @@ fn sweep_figures(a: &Analysis) -> Vec<Figure> {
         csv: csv3,
     });
     out
+}
+
+/// The head's resultant acceleration with the HIC windows shaded.
+fn head_resultant(a: &Analysis) -> Vec<Figure> {
+    use atb_checks::checks::injury_hic::head_series;
+    use atb_dynamics::injury::hic;
+    let f = &a.file;
+    let Some(h) = head_series(f) else { return vec![] };
+    let ms: Vec<f64> = h.time_s.iter().map(|t| t * 1000.0).collect();
+    let pts: Vec<(f64, f64)> = ms.iter().copied().zip(h.resultant.iter().copied()).collect();
+    let h15 = hic(&h.time_s, h.resultant, 0.015);
+    let h36 = hic(&h.time_s, h.resultant, 0.036);
+    let atb = f.injury.iter().find_map(|r| r.hic());
+    let ymax = h.resultant.iter().copied().fold(0.0, f64::max) * 1.1 + 1e-9;
+    let s = svg(W, H, |root| {
+        let mut c = chart(
+            &root,
+            Some(&format!("Head resultant acceleration: {}", h.label)),
+            span(ms.iter().copied()),
+            0.0..ymax,
+            "time (ms)",
+            "resultant acceleration (G)",
+        )?;
+        for (k, (name, w)) in [("HIC36", &h36), ("HIC15", &h15)].iter().enumerate() {
+            if let Some(w) = w {
+                let col = colour(k + 2);
+                c.draw_series(std::iter::once(Rectangle::new([(w.t1 * 1000.0, 0.0), (w.t2 * 1000.0, ymax)], col.mix(0.18).filled())))?
+                    .label(format!("{name} {} over {}–{} ms", atb_checks::checklist::fmt_num(w.value), w.t1 * 1000.0, w.t2 * 1000.0))
+                    .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], col.mix(0.4).filled()));
+            }
+        }
+        if let Some(p) = atb {
+            for x in [p.start_ms, p.end_ms] {
+                c.draw_series(DashedLineSeries::new(vec![(x, 0.0), (x, ymax)], 5, 4, BLACK.stroke_width(1)))?;
+            }
+            c.draw_series(std::iter::once(PathElement::new(vec![(p.start_ms, 0.0), (p.start_ms, 0.0)], BLACK)))?
+                .label(format!("ATB's HIC {} window {}–{} ms (dashed)", p.value, p.start_ms, p.end_ms))
+                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 6, y), (x + 10, y), (x + 16, y)], BLACK));
+        }
+        c.draw_series(LineSeries::new(pts.clone(), colour(0).stroke_width(2)))?
+            .label("printed resultant (linear between samples)")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour(0).stroke_width(2)));
+        c.draw_series(pts.iter().map(|p| Circle::new(*p, 2, colour(0).filled())))?;
+        let x = span(ms.iter().copied());
+        legend(&mut c, emptiest_corner(&pts, x, 0.0..ymax))?;
+        Ok(())
+    });
+    let csv = points_csv("time (ms),resultant (G)".into(), &pts);
+    vec![Figure {
+        id: "head-resultant".into(),
+        section: "injury.hic".into(),
+        title: format!("Head resultant acceleration ({}) with the HIC windows", h.chosen),
+        caption: "The printed resultant at the HIC point, each printed sample a dot; the shaded bands are the windows of HIC15 and HIC36 computed from these samples by the trapezoid rule, the dashed lines ATB's own window where its postprocessor printed one. Samples at the print interval miss what happens between them: a HIC from them is a lower bound.".into(),
+        svg: s,
+        csv,
+    }]
 }
 
 fn convergence(a: &Analysis) -> Vec<Figure> {

@@ -185,6 +185,18 @@ pub fn page(a: &Analysis, figures: &[Figure]) -> String {
                         None => { p { "Not drawn for this case: " (a.sweep_absent.clone().unwrap_or_default()) "." } }
                     }
                 }
+                section class="topic" id="peak_values" {
+                    h2 { "Peak values of every printed channel" }
+                    p { "The largest magnitude of each time-history column the run printed, with its signed value and time (data: data/peak-values.csv). Peaks at the print interval: the true peak may lie between samples (see integration.step_adequacy)." }
+                    table {
+                        tr { th { "unit" } th { "series" } th { "channel" } th { "peak" } th { "signed" } th { "time (ms)" } th { "source" } }
+                        @for sr in &f.time_histories {
+                            @for p in sr.peaks() {
+                                tr { td { (sr.unit) } td { (sr.title.trim()) } td { (p.item) ": " (p.column) } td class="num" { (atb_checks::checklist::fmt_num(p.peak)) " " (p.unit) } td class="num" { (atb_checks::checklist::fmt_num(p.signed)) } td class="num" { (atb_checks::checklist::fmt_num(p.time_ms)) } td { (src_link(a, p.span)) } }
+                            }
+                        }
+                    }
+                }
                 section class="topic" id="rerun" {
                     h2 { "Re-run it" }
                     p { "The paper's decisive evidence was ATB itself, re-run on the engineer's own deck with only the backrest changed. atb-audit regenerates that deck from this file's echo and writes the counterfactual decks; with your ATB (" code { "--atb" } ") it runs them and reads the results back. The rod model above is a bound, not that evidence." }

@@ -164,6 +164,24 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
     for fig in figures.iter().filter(|fg| fg.section == "rod_model") {
         md_figure(&mut s, fig);
     }
+    let _ = writeln!(s, "\n## Peak values of every printed channel\n");
+    let _ = writeln!(s, "| unit | series | channel | peak | signed | time (ms) | source |\n|---:|---|---|---:|---:|---:|---|");
+    for sr in &a.file.time_histories {
+        for p in sr.peaks() {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} {} | {} | {} | {} |",
+                sr.unit,
+                cell(sr.title.trim()),
+                cell(&format!("{}: {}", p.item, p.column)),
+                atb_checks::checklist::fmt_num(p.peak),
+                cell(&p.unit),
+                atb_checks::checklist::fmt_num(p.signed),
+                atb_checks::checklist::fmt_num(p.time_ms),
+                cell(&a.file.cite(p.span))
+            );
+        }
+    }
     let _ = writeln!(s, "\n## Re-run it\n");
     for n in &a.rerun.notes {
         let _ = writeln!(s, "{}.\n", cell(n));

@@ -13,6 +13,7 @@ pub mod function_rate_factor_shape;
 pub mod function_title_value;
 pub mod geometry_initial_contact;
 pub mod geometry_planes;
+pub mod injury_hic;
 pub mod integration_convergence;
 pub mod integration_step_adequacy;
 pub mod joint_lumbar_shear;
@@ -23,7 +24,7 @@ pub mod subject_summary;
 
 pub type Check = fn(&Ctx<'_>) -> Item;
 
-pub const ALL: [Check; 15] = [
+pub const ALL: [Check; 16] = [
     deck_echo_matches::check,
     subject_summary::check,
     pulse_delta_v::check,
@@ -38,6 +39,7 @@ pub const ALL: [Check; 15] = [
     geometry_planes::check,
     geometry_initial_contact::check,
     joint_lumbar_shear::check,
+    injury_hic::check,
     reconstruct_contact_force::check,
 ];
 

@@ -99,7 +99,7 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
             } else {
                 vehicle.kind = VehicleKind::Spline;
                 let initial = (ltype - 1).clamp(0, 2) as usize;
-                for k in 0..initial + sp.npts.max(0) as usize {
+                for k in 0..initial.saturating_add(sp.npts.max(0) as usize) {
                     let p = src.read("C.5", C5, 7)?;
                     match (k, initial) {
                         (0, 1..) => {

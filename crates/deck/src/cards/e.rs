@@ -38,7 +38,7 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
                 } else if sel < 0.0 {
                     let n = src.read("E.4.a", "12I6", 1)?;
                     let npi = at(&n, 0).i().max(0) as usize;
-                    let t = src.read("E.4.b", "6F12.0", 2 * npi)?;
+                    let t = src.read("E.4.b", "6F12.0", npi.saturating_mul(2))?;
                     let points = t.chunks(2).map(|p| [at(p, 0).f(), at(p, 1).f()]).collect();
                     let spans = t.chunks(2).map(span0).collect();
                     parts.push(FunctionPart::Table { points, spans, span: span0(&n) });

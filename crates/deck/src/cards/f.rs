@@ -27,7 +27,7 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
     src.skip_comments();
     let npl = cards.planes.len();
     let per_plane = read_array(src, "F.1.a", npl)?;
-    let total: i64 = per_plane.iter().map(|v| v.i().max(0)).sum();
+    let total: i64 = per_plane.iter().map(|v| v.i().max(0)).fold(0, i64::saturating_add);
     for _ in 0..total {
         let v = src.read("F.1.b", F1B, 11)?;
         let fs = [at(&v, 4).i(), at(&v, 5).i(), at(&v, 6).i(), at(&v, 7).i(), at(&v, 8).i()];
@@ -49,7 +49,7 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
     src.skip_comments();
     let nseg = cards.segments.len();
     let per_seg = read_array(src, "F.3.a", nseg)?;
-    let total: i64 = per_seg.iter().map(|v| v.i().max(0)).sum();
+    let total: i64 = per_seg.iter().map(|v| v.i().max(0)).fold(0, i64::saturating_add);
     for _ in 0..total {
         let v = src.read("F.3.b", F3B, 10)?;
         let fs = [at(&v, 4).i(), at(&v, 5).i(), at(&v, 6).i(), at(&v, 7).i(), at(&v, 8).i()];

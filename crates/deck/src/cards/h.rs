@@ -56,7 +56,7 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
     for card in ["H.4", "H.5", "H.6", "H.7", "H.8", "H.9"] {
         src.skip_comments();
         let ksg = src.peek_count(H4).unwrap_or(0).max(0) as usize;
-        let v = src.read(card, H4, 1 + 2 * ksg)?;
+        let v = src.read(card, H4, ksg.saturating_mul(2).saturating_add(1))?;
         let mut req = TimeHistoryRequest {
             card: card.into(),
             count: ksg as i64,
