@@ -229,6 +229,20 @@ enum Command {
     },
 }
 
+/// A progress bar on stderr for `n` > 1 items, when stderr is a terminal.
+pub fn progress(n: usize, what: &str) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if n < 2 || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let b = indicatif::ProgressBar::new(n as u64);
+    b.set_style(
+        indicatif::ProgressStyle::with_template(&format!("{{bar:40}} {{pos}}/{{len}} {what} {{msg}}"))
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    Some(b)
+}
+
 /// Run `work` on a pool of `jobs` threads (0: rayon's default, one per
 /// core, or `RAYON_NUM_THREADS`).
 pub fn with_jobs<T: Send>(jobs: usize, work: impl FnOnce() -> T + Send) -> T {
@@ -266,13 +280,23 @@ fn main() -> ExitCode {
             if deck.is_some() && files.len() > 1 {
                 Err(Fatal("check: --deck names the deck of one file; with several, each file's deck is found beside it".into()))
             } else {
+                let bar = progress(files.len(), "files checked");
                 let results = with_jobs(jobs, || {
                     use rayon::prelude::*;
                     files
                         .par_iter()
-                        .map(|f| check::audit_one(f, claimed_dv.as_deref(), config.as_deref(), deck.as_deref()))
+                        .map(|f| {
+                            let r = check::audit_one(f, claimed_dv.as_deref(), config.as_deref(), deck.as_deref());
+                            if let Some(b) = &bar {
+                                b.inc(1);
+                            }
+                            r
+                        })
                         .collect::<Vec<_>>()
                 });
+                if let Some(b) = bar {
+                    b.finish_and_clear();
+                }
                 let mut worst = Ok(0);
                 for r in results {
                     match r.and_then(|(list, file)| check::print(&list, &file, format, &mut out)) {

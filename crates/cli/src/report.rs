@@ -1,7 +1,7 @@
 //! `atb-audit report CASE.aou [-o DIR] [--claimed-dv V] [--config F] [--open] [--force]`
 //! and the batch form `atb-audit report DIR_OR_FILES... -o OUT`.
 
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use atb_checks::{Options, Status, Value};
@@ -111,16 +111,7 @@ pub fn run(args: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
         .output
         .map(Path::to_path_buf)
         .unwrap_or_else(|| PathBuf::from("audit-reports"));
-    let bar = if files.len() > 1 && std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(files.len() as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        Some(b)
-    } else {
-        None
-    };
+    let bar = crate::progress(files.len(), "reports");
     // Names first (in order), then the cases in parallel, then the pages in
     // order: the output does not depend on which core finished first.
     let mut used_names: Vec<String> = Vec::new();

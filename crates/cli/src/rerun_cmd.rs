@@ -2,7 +2,7 @@
 //! [--k LIST --dv LIST | --table1] -o DIR [--atb PATH]` and
 //! `atb-audit grid DIR [-o OUT]`.
 
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -123,16 +123,7 @@ pub fn counterfactual(a: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
         return Ok(0);
     };
     let spec = RunSpec { atb: atb.to_path_buf(), timeout: Duration::from_secs(a.timeout_s), jobs: a.jobs };
-    let bar = if std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(m.runs.len() as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} ATB runs, {elapsed} {msg}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        Some(b)
-    } else {
-        None
-    };
+    let bar = crate::progress(m.runs.len(), "ATB runs");
     let done = |r: &atb_rerun::manifest::Run, _: &Result<atb_rerun::runner::RunOutcome, atb_rerun::RerunError>| {
         if let Some(b) = &bar {
             b.set_message(r.name.clone());
