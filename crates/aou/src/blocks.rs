@@ -100,12 +100,13 @@ pub(crate) fn title_of(l: &Line<'_>) -> Option<String> {
         .count();
     let words = text.split_whitespace().count();
     (numeric * 2 < words.max(1)).then(|| match card_tag(l) {
-        Some(tag) => text
-            .get(..text.rfind("Card").unwrap_or(text.len()))
-            .unwrap_or(&text)
-            .trim()
-            .to_string()
-            + &format!(" (Card {tag})"),
+        Some(tag) => {
+            text.get(..text.rfind("Card").unwrap_or(text.len()))
+                .unwrap_or(&text)
+                .trim()
+                .to_string()
+                + &format!(" (Card {tag})")
+        }
         None => text.trim().to_string(),
     })
 }
@@ -150,9 +151,13 @@ pub(crate) fn is_run_message(l: &Line<'_>) -> bool {
         .copied()
         .collect();
     word.len() >= 4
-        && word.iter().all(|c| c.is_ascii_uppercase() || c.is_ascii_digit() || *c == b'_')
+        && word
+            .iter()
+            .all(|c| c.is_ascii_uppercase() || c.is_ascii_digit() || *c == b'_')
         && word.first().is_some_and(|c| c.is_ascii_uppercase())
-        && body.get(word.len()).is_some_and(|c| *c == b' ' || *c == b':' || *c == b'-')
+        && body
+            .get(word.len())
+            .is_some_and(|c| *c == b' ' || *c == b':' || *c == b'-')
 }
 
 /// Build a block from a run of lines no parser claimed. `None` when the run
@@ -201,12 +206,18 @@ mod tests {
     #[test]
     fn titles_and_kinds() {
         let l = line("0 Unlock Conditions for Slip Joints");
-        assert_eq!(title_of(&l).as_deref(), Some("Unlock Conditions for Slip Joints"));
+        assert_eq!(
+            title_of(&l).as_deref(),
+            Some("Unlock Conditions for Slip Joints")
+        );
         assert_eq!(
             kind_of("Unlock Conditions for Slip Joints", None),
             BlockKind::SlipJointUnlock
         );
-        assert_eq!(kind_of("Applied Force Functions", None), BlockKind::AppliedForces);
+        assert_eq!(
+            kind_of("Applied Force Functions", None),
+            BlockKind::AppliedForces
+        );
         assert_eq!(title_of(&line("  1 FRP    0.000    0.000")), None);
         assert!(is_run_message(&line("0 HBPLAY Time =     2.000 msec.")));
         assert!(!is_run_message(&line("0 Test failed at time")));

@@ -3,8 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::cards::a::{self, Header};
 use crate::blocks::{self, BlockKind, NamedBlock};
+use crate::cards::a::{self, Header};
 use crate::cards::b::{self, SlipJointUnlock};
 use crate::cards::c::{self, Vehicle, VehiclePath};
 use crate::cards::d::{
@@ -15,9 +15,9 @@ use crate::cards::f::{self, Harness, PlaneContact, SegmentContact};
 use crate::cards::g::{self, HarnessPlay, InitialConditions, TimeHistoryRequest};
 use crate::cursor::{Cursor, Warning};
 use crate::error::{ReadError, Result};
+use crate::file::AouFile;
 use crate::run::{self, ConvergenceFailure, CpuTime, InjuryResults, RunFiles, Snapshot};
 use crate::text::{split_lines, Line, Span};
-use crate::file::AouFile;
 use crate::th::{self, TablePage};
 use atb_model::Cards;
 

@@ -140,12 +140,20 @@ impl AouFile {
     pub fn time_history_points(&self) -> Vec<(String, usize, [f64; 3])> {
         let mut out = Vec::new();
         for s in &self.time_histories {
-            let Some(card) = s.requested_by.iter().map(|r| r.card.as_str()).find(|c| matches!(*c, "H.1" | "H.2" | "H.3")) else {
+            let Some(card) = s
+                .requested_by
+                .iter()
+                .map(|r| r.card.as_str())
+                .find(|c| matches!(*c, "H.1" | "H.2" | "H.3"))
+            else {
                 continue;
             };
             for (k, item) in s.items.iter().enumerate() {
                 if let crate::th::SeriesItem::Point { point, .. } = item {
-                    if !out.iter().any(|(c, j, _): &(String, usize, [f64; 3])| c == card && *j == k) {
+                    if !out
+                        .iter()
+                        .any(|(c, j, _): &(String, usize, [f64; 3])| c == card && *j == k)
+                    {
                         out.push((card.to_string(), k, *point));
                     }
                 }

@@ -33,34 +33,38 @@ pub mod blocks;
 pub mod cards;
 mod cursor;
 pub mod document;
-pub mod file;
 pub mod error;
+pub mod file;
 pub mod fortran;
 mod resolve;
 pub mod run;
 pub mod text;
 pub mod th;
 
-pub use cards::a::{Header, Units};
 pub use atb_model as model;
-pub use atb_model::{bodies, frames, ArticulatedBody, Bodies, BodyKind, NotPrinted, VehicleSegments};
+pub use atb_model::Cards;
+pub use atb_model::{
+    bodies, frames, ArticulatedBody, Bodies, BodyKind, NotPrinted, VehicleSegments,
+};
 pub use blocks::{BlockKind, BlockRow, NamedBlock};
+pub use cards::a::{Header, Units};
 pub use cards::b::{Joint, Segment, SubjectCard};
 pub use cards::c::{PulseRow, Vehicle, VehicleKind};
 pub use cards::d::Plane;
 pub use cards::e::{ForceFunction, FunctionKind, FunctionPart};
 pub use cards::f::{slot_roles, PlaneContact, SegmentContact, SlotRole};
 pub use cursor::Warning;
-pub use atb_model::Cards;
 pub use document::{
     read, read_named, read_named_with_limit, read_with_limit, Companion, Diagnostics,
     UnparsedBlock, DEFAULT_MAX_INPUT,
 };
+pub use error::ReadError;
 pub use file::AouFile;
 pub use run::{ConvergenceFailure, CpuTime, InjuryResults, LabelledValue, PrintedHic};
-pub use error::ReadError;
 pub use text::Span;
-pub use th::{read_time_histories, ChannelPeak, Column, Request, SeriesItem, SeriesKind, TimeSeries};
+pub use th::{
+    read_time_histories, ChannelPeak, Column, Request, SeriesItem, SeriesKind, TimeSeries,
+};
 
 /// Read a file from disk (see [`read`]) with the companion `.tNN` files
 /// its run-files section announces, when they are beside it.

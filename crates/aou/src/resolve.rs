@@ -79,20 +79,32 @@ pub(crate) fn link_series(file: &mut AouFile, from: usize) {
         s.requested_by = match s.kind {
             K::SpringDamper => spring_dampers
                 .iter()
-                .map(|span| Request { card: "D.8".into(), span: *span })
+                .map(|span| Request {
+                    card: "D.8".into(),
+                    span: *span,
+                })
                 .collect(),
             K::SegmentContact => segment_contacts
                 .iter()
-                .map(|span| Request { card: "F.3".into(), span: *span })
+                .map(|span| Request {
+                    card: "F.3".into(),
+                    span: *span,
+                })
                 .collect(),
             K::HarnessBelt => harness
                 .iter()
-                .map(|span| Request { card: "F.8".into(), span: *span })
+                .map(|span| Request {
+                    card: "F.8".into(),
+                    span: *span,
+                })
                 .collect(),
             _ => requests
                 .iter()
                 .filter(|r| Some(r.card.as_str()) == h_card && r.count > 0)
-                .map(|r| Request { card: r.card.clone(), span: r.span })
+                .map(|r| Request {
+                    card: r.card.clone(),
+                    span: r.span,
+                })
                 .collect(),
         };
         for item in &mut s.items {

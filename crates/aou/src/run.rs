@@ -143,7 +143,12 @@ impl InjuryResults {
     pub fn hic(&self) -> Option<PrintedHic> {
         let (span, v) = self.line("HIC =")?;
         match v.as_slice() {
-            [value, start, end, ..] => Some(PrintedHic { value: *value, start_ms: *start, end_ms: *end, span }),
+            [value, start, end, ..] => Some(PrintedHic {
+                value: *value,
+                start_ms: *start,
+                end_ms: *end,
+                span,
+            }),
             _ => None,
         }
     }
@@ -166,8 +171,15 @@ impl InjuryResults {
     /// `H.12  2  0  1` on the postprocessor control page: the H.1 point of
     /// HIC and HSI (1-based), the CSI point and the body number.
     pub fn controls(&self) -> Option<([i64; 3], Span)> {
-        let (span, t) = self.lines.iter().find(|(_, t)| t.trim_start().starts_with("H.12"))?;
-        let v: Vec<i64> = t.split_whitespace().skip(1).filter_map(|w| w.parse().ok()).collect();
+        let (span, t) = self
+            .lines
+            .iter()
+            .find(|(_, t)| t.trim_start().starts_with("H.12"))?;
+        let v: Vec<i64> = t
+            .split_whitespace()
+            .skip(1)
+            .filter_map(|w| w.parse().ok())
+            .collect();
         match v.as_slice() {
             [a, b, c, ..] => Some(([*a, *b, *c], *span)),
             _ => None,
@@ -392,7 +404,9 @@ pub(crate) fn parse_snapshot(cur: &mut Cursor<'_>) -> Option<Snapshot> {
 pub(crate) fn is_postprocessor_controls(cur: &Cursor<'_>) -> bool {
     const TITLE: &str = "Postprocessor Control Parameters";
     match (cur.peek(), cur.peek_at(1)) {
-        (Some(l), _) if l.contains(TITLE) && (l.starts_page() || l.to_text().trim() == TITLE) => true,
+        (Some(l), _) if l.contains(TITLE) && (l.starts_page() || l.to_text().trim() == TITLE) => {
+            true
+        }
         (Some(l), Some(n)) => crate::cursor::is_bare_page_header(&l, &[]) && n.contains(TITLE),
         _ => false,
     }

@@ -7,7 +7,6 @@
 //! are counted in bytes, and a name with a Latin-1 or UTF-8 byte must not shift
 //! the numbers printed after it.
 
-
 pub use atb_model::Span;
 
 /// One printed line, without its line end (`\n` or `\r\n`).

@@ -121,7 +121,6 @@ pub enum SeriesItem {
     },
 }
 
-
 impl SeriesItem {
     /// `point on 5 H (In GRND Reference)`, `P on CT in LT`,
     /// `panel 2 Floor_2 vs RF`.
@@ -245,9 +244,16 @@ impl TimeSeries {
             .enumerate()
             .filter_map(|(c, col)| {
                 let v = self.values.get(c)?;
-                let (k, x) = v.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
+                let (k, x) = v
+                    .iter()
+                    .enumerate()
+                    .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
                 Some(ChannelPeak {
-                    item: col.item.and_then(|i| self.items.get(i)).map(|i| i.label()).unwrap_or_default(),
+                    item: col
+                        .item
+                        .and_then(|i| self.items.get(i))
+                        .map(|i| i.label())
+                        .unwrap_or_default(),
                     column: col.name.clone(),
                     unit: col.unit.clone(),
                     peak: x.abs(),
@@ -1155,7 +1161,12 @@ fn read_fixed_row(
             v.into_iter()
                 .skip(1)
                 .enumerate()
-                .map(|(i, x)| scaled(x, scale.get(i % per_item.len().max(1)).copied().unwrap_or(1.0)))
+                .map(|(i, x)| {
+                    scaled(
+                        x,
+                        scale.get(i % per_item.len().max(1)).copied().unwrap_or(1.0),
+                    )
+                })
                 .collect(),
         )),
         Ok(v) => Err(format!(

@@ -35,7 +35,11 @@ fn inputs() -> Vec<(String, Vec<u8>)> {
         v.push((format!("fixtures/{f}"), support::fixture(f)));
     }
     if let Some(dir) = support::corpus() {
-        for f in support::aou_files().iter().map(String::as_str).chain(["2657/2657_4.t31"]) {
+        for f in support::aou_files()
+            .iter()
+            .map(String::as_str)
+            .chain(["2657/2657_4.t31"])
+        {
             v.push((f.to_string(), std::fs::read(dir.join(f)).unwrap()));
         }
     }

@@ -94,7 +94,10 @@ fn t31_found_through_the_aou() {
     assert_eq!(f.companions.len(), 12);
     assert!(f.companions.iter().all(|c| c.found), "{:?}", f.companions);
     assert!(
-        !f.diagnostics.warnings.iter().any(|w| w.contains("not found")),
+        !f.diagnostics
+            .warnings
+            .iter()
+            .any(|w| w.contains("not found")),
         "{:#?}",
         f.diagnostics.warnings
     );
@@ -112,7 +115,10 @@ fn t31_found_through_the_aou() {
             } => {
                 let c = &f.plane_contacts[*k];
                 assert_eq!((c.plane, c.contact_segment, c.output), (plane, seg, 1));
-                assert!(s.requested_by.iter().any(|r| r.card == "F.1" && r.span == c.span));
+                assert!(s
+                    .requested_by
+                    .iter()
+                    .any(|r| r.card == "F.1" && r.span == c.span));
             }
             other => panic!("{other:?}"),
         }
@@ -122,7 +128,10 @@ fn t31_found_through_the_aou() {
     // D.8 spring-damper for 32.
     let card_of = |u: u32| {
         let s = f.series(u).unwrap();
-        assert!(!s.requested_by.is_empty(), "unit {u} has no requesting card");
+        assert!(
+            !s.requested_by.is_empty(),
+            "unit {u} has no requesting card"
+        );
         s.requested_by[0].card.clone()
     };
     for (u, card) in [
@@ -158,7 +167,10 @@ fn t31_found_through_the_aou() {
     }
     // A value from a companion cites that file's line.
     let p = f.series(27).unwrap();
-    assert_eq!(f.cite(p.rows[0]), format!("2657_4.t27, line {}", p.rows[0].line));
+    assert_eq!(
+        f.cite(p.rows[0]),
+        format!("2657_4.t27, line {}", p.rows[0].line)
+    );
 }
 
 #[test]

@@ -129,7 +129,12 @@ pub fn speed_text(v: f64, vel_unit: &str, conv: &Conv) -> String {
     let mph = v * conv.velocity_to_m_s * MPH_PER_M_S;
     let fts = v * conv.velocity_to_m_s / 0.3048;
     if mph < 5.0 && v > 0.0 {
-        format!("{} {vel_unit} ({} ft/s, {} mph)", fmt_num(v), fmt_num(fts), fmt_2(mph))
+        format!(
+            "{} {vel_unit} ({} ft/s, {} mph)",
+            fmt_num(v),
+            fmt_num(fts),
+            fmt_2(mph)
+        )
     } else {
         format!("{} {vel_unit} = {} mph", fmt_num(v), fmt_2(mph))
     }
@@ -179,7 +184,12 @@ pub fn delivery(f: &AouFile, conv: &Conv) -> Delivery {
                 .map(|c| c.span)
                 .unwrap_or(v.span),
         ));
-        ev.push(Evidence::num("vehicle speed at t = 0", speed0, &vel_unit, s0.velocity_span));
+        ev.push(Evidence::num(
+            "vehicle speed at t = 0",
+            speed0,
+            &vel_unit,
+            s0.velocity_span,
+        ));
         let what = match kind {
             DeliveryKind::DecelerationTable => format!(
                 "{}: {:?}, {} points every {} ms, drives the vehicle ({} {}) that carries {} contact(s)",
@@ -306,7 +316,11 @@ pub fn delivery(f: &AouFile, conv: &Conv) -> Delivery {
             };
             if speed > 1e-9 {
                 let walking = speed * conv.velocity_to_m_s;
-                let pace = if (0.3..=2.5).contains(&walking) { ", walking pace" } else { "" };
+                let pace = if (0.3..=2.5).contains(&walking) {
+                    ", walking pace"
+                } else {
+                    ""
+                };
                 parts.push(format!(
                     "the subject starts with {}{pace}: {source}",
                     speed_text(speed, &vel_unit, conv)
@@ -324,7 +338,11 @@ pub fn delivery(f: &AouFile, conv: &Conv) -> Delivery {
         if carried_by(f, vs.segment).is_empty() {
             let ground = carried_by(f, vsegs.ground);
             let mut names: Vec<String> = Vec::new();
-            for c in ground.plane_contacts.iter().filter_map(|k| f.plane_contacts.get(*k)) {
+            for c in ground
+                .plane_contacts
+                .iter()
+                .filter_map(|k| f.plane_contacts.get(*k))
+            {
                 if let Some(p) = f.plane(c.plane) {
                     if !names.contains(&p.name) {
                         names.push(p.name.clone());
@@ -336,7 +354,10 @@ pub fn delivery(f: &AouFile, conv: &Conv) -> Delivery {
             } else {
                 format!(" (the planes are on the ground segment, {})", vsegs.ground)
             };
-            parts.push(format!("the vehicle {} carries no contact{where_}", vs.name));
+            parts.push(format!(
+                "the vehicle {} carries no contact{where_}",
+                vs.name
+            ));
             if let Some(v) = f.vehicles.get(vs.vehicle) {
                 let s0 = v.initial_state();
                 ev.push(Evidence::num(

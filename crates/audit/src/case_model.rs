@@ -120,7 +120,11 @@ pub fn backrest_contacts(file: &AouFile, t: &crate::Thresholds) -> Vec<(usize, u
 /// Whether the paper's rod model describes this case: a human subject,
 /// seated (a seat-back plane contacts the subject's torso), loaded by a
 /// vehicle pulse. Otherwise the reason it does not, in one sentence.
-pub fn rod_model_fit(file: &AouFile, t: &crate::Thresholds, conv: &crate::units::Conv) -> Result<(), String> {
+pub fn rod_model_fit(
+    file: &AouFile,
+    t: &crate::Thresholds,
+    conv: &crate::units::Conv,
+) -> Result<(), String> {
     use crate::case_kind::{delivery, DeliveryKind};
     let Some(subject) = file.bodies.subject() else {
         return Err("the model holds no standard 15-segment human, so there is no seated occupant for the rod model".into());

@@ -173,7 +173,11 @@ impl Item {
         }
         let mut fs: Vec<&Finding> = self.findings.iter().collect();
         fs.sort_by(|a, b| b.status.cmp(&a.status));
-        let flagged: Vec<&Finding> = fs.iter().copied().filter(|f| f.status >= Status::Warn).collect();
+        let flagged: Vec<&Finding> = fs
+            .iter()
+            .copied()
+            .filter(|f| f.status >= Status::Warn)
+            .collect();
         let (head, pool) = match flagged.as_slice() {
             [] => {
                 // Nothing flagged: the summary's own first clauses.
@@ -194,7 +198,11 @@ impl Item {
                     "{} of {} findings {}: ",
                     many.len(),
                     fs.len(),
-                    if many.iter().any(|f| f.status == Status::Fail) { "fail or warn" } else { "warn" }
+                    if many.iter().any(|f| f.status == Status::Fail) {
+                        "fail or warn"
+                    } else {
+                        "warn"
+                    }
                 ),
                 flagged,
             ),
@@ -207,8 +215,16 @@ impl Item {
         let mut used = 0;
         for (k, f) in pool.iter().enumerate() {
             let rest = pool.len() - k - 1;
-            let tail = if rest > 0 { format!("; and {rest} more") } else { String::new() };
-            let piece = if used == 0 { f.subject.clone() } else { format!("; {}", f.subject) };
+            let tail = if rest > 0 {
+                format!("; and {rest} more")
+            } else {
+                String::new()
+            };
+            let piece = if used == 0 {
+                f.subject.clone()
+            } else {
+                format!("; {}", f.subject)
+            };
             if out.chars().count() + piece.chars().count() + tail.chars().count() > max {
                 break;
             }
@@ -217,7 +233,10 @@ impl Item {
         }
         let left = pool.len() - used;
         if left > 0 {
-            out.push_str(&format!("{}and {left} more", if used > 0 { "; " } else { "" }));
+            out.push_str(&format!(
+                "{}and {left} more",
+                if used > 0 { "; " } else { "" }
+            ));
         }
         self.summary = cut_words(&out, max);
     }

@@ -25,7 +25,10 @@ fn read(p: &std::path::Path) -> (AouFile, Checklist) {
 fn num(ev: &[Evidence], label: &str) -> f64 {
     match ev.iter().find(|e| e.label == label).map(|e| &e.value) {
         Some(Value::Number(x)) => *x,
-        _ => panic!("no number {label:?} in {:#?}", ev.iter().map(|e| &e.label).collect::<Vec<_>>()),
+        _ => panic!(
+            "no number {label:?} in {:#?}",
+            ev.iter().map(|e| &e.label).collect::<Vec<_>>()
+        ),
     }
 }
 
@@ -50,7 +53,12 @@ fn fall_2657_with_its_companions() {
         "{}",
         dv.summary
     );
-    assert!(dv.summary.contains("carries no contact (the planes are on the ground segment, 17)"), "{}", dv.summary);
+    assert!(
+        dv.summary
+            .contains("carries no contact (the planes are on the ground segment, 17)"),
+        "{}",
+        dv.summary
+    );
     // The subject: 15 segments, 180.0 lb against the stated 180 lb.
     let s = list.item("subject.summary").unwrap();
     assert_eq!(s.status, Status::Pass);
@@ -62,43 +70,85 @@ fn fall_2657_with_its_companions() {
     let ls = list.item("joint.lumbar_shear").unwrap();
     assert!((num(&ls.evidence, "peak A-P (x) joint force") - 106.7).abs() < 1e-9);
     assert_eq!(num(&ls.evidence, "time of the peak"), 506.0);
-    assert!(ls.summary.contains("106.7 LB. at 506 ms in the LT frame"), "{}", ls.summary);
+    assert!(
+        ls.summary.contains("106.7 LB. at 506 ms in the LT frame"),
+        "{}",
+        ls.summary
+    );
     // The start: the right foot 0.101 in inside Floor_2 (101.15 lb, then
     // 11.52 lb at 2 ms), the left 0.157 in above Floor_3: a drop onto one foot.
     let ic = list.item("geometry.initial_contact").unwrap();
     assert_eq!(ic.status, Status::Warn);
     let eq = finding(&list, "geometry.initial_contact", "equilibrium at t = 0");
     assert!(
-        eq.summary.contains("RF Floor_2 (101.15 → 11.52 LB. in 2 ms)")
+        eq.summary
+            .contains("RF Floor_2 (101.15 → 11.52 LB. in 2 ms)")
             && eq.summary.contains("LF is 0.157 IN. above Floor_3")
             && eq.summary.contains("a drop onto one foot"),
         "{}",
         eq.summary
     );
-    let rf = finding(&list, "geometry.initial_contact", "plane 2 Floor_2 vs segment 8 RF");
+    let rf = finding(
+        &list,
+        "geometry.initial_contact",
+        "plane 2 Floor_2 vs segment 8 RF",
+    );
     assert_eq!(num(&rf.evidence, "printed deflection, first row"), 0.101);
     assert_eq!(num(&rf.evidence, "printed normal force, first row"), 101.15);
     assert_eq!(num(&rf.evidence, "printed normal force, second row"), 11.52);
     // Both rows cited from 2657_4.t31 (lines 13 and 14).
-    let e = rf.evidence.iter().find(|e| e.label == "printed deflection, first row").unwrap();
+    let e = rf
+        .evidence
+        .iter()
+        .find(|e| e.label == "printed deflection, first row")
+        .unwrap();
     assert_eq!(f.cite(e.span), "2657_4.t31, line 13");
-    let e = rf.evidence.iter().find(|e| e.label == "printed normal force, second row").unwrap();
+    let e = rf
+        .evidence
+        .iter()
+        .find(|e| e.label == "printed normal force, second row")
+        .unwrap();
     assert_eq!(f.cite(e.span), "2657_4.t31, line 14");
     // Our deflection formula on the initial geometry agrees with ATB's print.
-    let g = num(&rf.evidence, "deflection at t = 0 from the initial geometry, √(nᵀMn) − n·(c − P1)");
+    let g = num(
+        &rf.evidence,
+        "deflection at t = 0 from the initial geometry, √(nᵀMn) − n·(c − P1)",
+    );
     assert!((g - 0.101).abs() < 0.0006, "{g}");
-    let lf = eq.evidence.iter().find(|e| e.label.contains("Floor_3 vs segment 11 LF: printed deflection")).unwrap();
+    let lf = eq
+        .evidence
+        .iter()
+        .find(|e| {
+            e.label
+                .contains("Floor_3 vs segment 11 LF: printed deflection")
+        })
+        .unwrap();
     assert_eq!(lf.value, Value::Number(-0.157));
     assert_eq!(f.cite(lf.span), "2657_4.t31, line 13");
     // F_UNITY = 1 is constant 0, used by no card: information.
     let f2 = finding(&list, "function.title_value", "function 2 ");
     assert_eq!(f2.status, Status::Info);
-    assert!(f2.summary.contains("no contact, belt or applied-force card names function 2"), "{}", f2.summary);
+    assert!(
+        f2.summary
+            .contains("no contact, belt or applied-force card names function 2"),
+        "{}",
+        f2.summary
+    );
     // The rating over the samples it compares.
     let rc = finding(&list, "reconstruct.contact_force", "panel 2 Floor_2 vs RF");
-    assert!(rc.summary.contains("ISO/TS 18571 0.858 (good) over 203 samples"), "{}", rc.summary);
+    assert!(
+        rc.summary
+            .contains("ISO/TS 18571 0.858 (good) over 203 samples"),
+        "{}",
+        rc.summary
+    );
     let rc = finding(&list, "reconstruct.contact_force", "panel 3 Floor_3 vs LF");
-    assert!(rc.summary.contains("ISO/TS 18571 0.806 (good) over 335 samples"), "{}", rc.summary);
+    assert!(
+        rc.summary
+            .contains("ISO/TS 18571 0.806 (good) over 335 samples"),
+        "{}",
+        rc.summary
+    );
 }
 
 #[test]
@@ -114,11 +164,21 @@ fn three_bodies_2589() {
     assert_eq!(names.len(), 3);
     assert_eq!((names[0].0, names[0].1.as_str()), ("BAG", "segment 1"));
     assert!((names[0].2 - 27.5).abs() < 1e-9);
-    assert_eq!((names[1].0, names[1].1.as_str()), ("occupant 1", "segments 2–16"));
+    assert_eq!(
+        (names[1].0, names[1].1.as_str()),
+        ("occupant 1", "segments 2–16")
+    );
     assert!((names[1].2 - 144.0).abs() < 0.005);
-    assert_eq!((names[2].0, names[2].1.as_str()), ("occupant 2", "segments 17–31"));
+    assert_eq!(
+        (names[2].0, names[2].1.as_str()),
+        ("occupant 2", "segments 17–31")
+    );
     assert!((names[2].2 - 117.35).abs() < 0.005);
-    assert_eq!(f.bodies.subject, Some(1), "occupant 1 fits the stated 144 lb");
+    assert_eq!(
+        f.bodies.subject,
+        Some(1),
+        "occupant 1 fits the stated 144 lb"
+    );
     assert_eq!(list.item("subject.summary").unwrap().status, Status::Pass);
     let f2 = finding(&list, "function.title_value", "function 2 ");
     assert_eq!(f2.status, Status::Info);
@@ -148,9 +208,18 @@ fn sled_deceleration_table() {
     let Some(c) = corpus() else { return };
     let (_, list) = read(&c.join("sled/sledout.aou"));
     let dv = list.item("pulse.delta_v").unwrap();
-    assert!(dv.summary.starts_with("vehicle deceleration table: Δv 308.87 IN./SEC. = 17.55 mph"), "{}", dv.summary);
+    assert!(
+        dv.summary
+            .starts_with("vehicle deceleration table: Δv 308.87 IN./SEC. = 17.55 mph"),
+        "{}",
+        dv.summary
+    );
     let gp = list.item("geometry.planes").unwrap();
-    let groups: Vec<&Finding> = gp.findings.iter().filter(|f| f.subject.starts_with("identical")).collect();
+    let groups: Vec<&Finding> = gp
+        .findings
+        .iter()
+        .filter(|f| f.subject.starts_with("identical"))
+        .collect();
     assert_eq!(groups.len(), 1);
     assert_eq!(groups[0].subject, "identical planes 2, 6");
     assert_eq!(groups[0].status, Status::Info, "no segment contacts both");
@@ -172,10 +241,19 @@ fn restart_2638() {
     assert_eq!(f.vehicle_paths[0].names, vec!["VEH1", "GRND", "GRND"]);
     // The subject starts with the rotating restart frame's velocity.
     let dv = list.item("pulse.delta_v").unwrap();
-    assert!(dv.summary.starts_with("a fall: the subject starts with 187.66 IN./SEC."), "{}", dv.summary);
+    assert!(
+        dv.summary
+            .starts_with("a fall: the subject starts with 187.66 IN./SEC."),
+        "{}",
+        dv.summary
+    );
     // The frames we compute reproduce ATB's chained positions.
     let frames = f.initial_frames();
-    assert!(frames.chain_residual.values().all(|r| *r < 2e-3), "{:?}", frames.chain_residual);
+    assert!(
+        frames.chain_residual.values().all(|r| *r < 2e-3),
+        "{:?}",
+        frames.chain_residual
+    );
 }
 
 /// Our reading of the G-card angles rebuilds every position ATB printed
@@ -211,19 +289,31 @@ fn car_built_of_segments() {
         .iter()
         .map(|n| (n.field.as_str(), n.span.line, n.span.column))
         .collect();
-    assert_eq!(np, vec![("moments[1]", cg.span.line, Some(34)), ("moments[2]", cg.span.line, Some(43))]);
+    assert_eq!(
+        np,
+        vec![
+            ("moments[1]", cg.span.line, Some(34)),
+            ("moments[2]", cg.span.line, Some(43))
+        ]
+    );
     // Numbering never shifts: segment 6 is LT, joint 19 LE joins 19 to 20.
     assert_eq!(f.segment(6).unwrap().symbol, "LT");
     let le = f.joint(19).unwrap();
     assert_eq!((le.symbol.as_str(), le.parent, le.child), ("LE", 19, 20));
     assert!(
-        !f.diagnostics.warnings.iter().any(|w| w.contains("neither a body segment") || w.contains("outside")),
+        !f.diagnostics
+            .warnings
+            .iter()
+            .any(|w| w.contains("neither a body segment") || w.contains("outside")),
         "{:#?}",
         f.diagnostics.warnings
     );
     // Two bodies: the car (3 234 lb) and the 260.02 lb subject.
     assert_eq!(f.bodies.list.len(), 2);
-    assert_eq!(f.bodies.list[0].name, "vehicle built of segments (CG and 4 wheels)");
+    assert_eq!(
+        f.bodies.list[0].name,
+        "vehicle built of segments (CG and 4 wheels)"
+    );
     assert_eq!(f.bodies.subject, Some(1));
     let subj = finding(&list, "subject.summary", "subject occupant 1");
     assert_eq!(subj.status, Status::Pass);
@@ -234,11 +324,20 @@ fn car_built_of_segments() {
     // Sections FORMAT.md names without a layout: kept as typed rows.
     assert!(f.unparsed.is_empty(), "{:#?}", f.unparsed);
     let kinds: Vec<atb_aou::BlockKind> = f.blocks.iter().map(|b| b.kind).collect();
-    assert_eq!(kinds, vec![atb_aou::BlockKind::SlipJointUnlock, atb_aou::BlockKind::AppliedForces]);
+    assert_eq!(
+        kinds,
+        vec![
+            atb_aou::BlockKind::SlipJointUnlock,
+            atb_aou::BlockKind::AppliedForces
+        ]
+    );
     assert_eq!(f.slip_joints.len(), 4);
     assert_eq!(f.slip_joints[0].symbol, "FRP");
     assert_eq!(f.slip_joints[0].values, vec![2000.0, 2000.0]);
-    assert_eq!((f.applied_forces[0].segment, f.applied_forces[0].function), (1, 8));
+    assert_eq!(
+        (f.applied_forces[0].segment, f.applied_forces[0].function),
+        (1, 8)
+    );
     assert_eq!(f.run_harness_play.len(), 1);
     assert_eq!(f.run_harness_play[0].time_ms, 12.0);
     assert_eq!(f.run_harness_play[0].nl, vec![1, 2, 3, 4]);
@@ -248,32 +347,71 @@ fn car_built_of_segments() {
         Some(atb_aou::model::g::NoteKind::VelocityRule)
     );
     // No rod model for a struck pedestrian.
-    assert!(atb_checks::case_model::rod_model_fit(&f, &Default::default(), &atb_checks::units::Conv::new(&f.header.units)).is_err());
+    assert!(atb_checks::case_model::rod_model_fit(
+        &f,
+        &Default::default(),
+        &atb_checks::units::Conv::new(&f.header.units)
+    )
+    .is_err());
 }
 
 #[test]
 fn moving_vehicle_into_a_pedestrian() {
     let (f, list) = read(&fixture("pedestrian-moving-vehicle.aou"));
     let dv = list.item("pulse.delta_v").unwrap();
-    assert_eq!(dv.status, Status::Warn, "the vehicle reverses within the run");
-    assert!(dv.summary.starts_with("a moving vehicle: starts at 264 IN./SEC. = 15.00 mph"), "{}", dv.summary);
-    assert!(dv.summary.contains("at first contact (Bumper vs RLL, 14 ms)"), "{}", dv.summary);
-    assert!(dv.summary.contains("it stops and reverses within the run"), "{}", dv.summary);
+    assert_eq!(
+        dv.status,
+        Status::Warn,
+        "the vehicle reverses within the run"
+    );
+    assert!(
+        dv.summary
+            .starts_with("a moving vehicle: starts at 264 IN./SEC. = 15.00 mph"),
+        "{}",
+        dv.summary
+    );
+    assert!(
+        dv.summary
+            .contains("at first contact (Bumper vs RLL, 14 ms)"),
+        "{}",
+        dv.summary
+    );
+    assert!(
+        dv.summary.contains("it stops and reverses within the run"),
+        "{}",
+        dv.summary
+    );
     let v = finding(&list, "pulse.delta_v", "vehicle 1 ");
     assert_eq!(num(&v.evidence, "vehicle speed at t = 0"), 264.0);
-    assert!((num(&v.evidence, "vehicle speed at first contact") - (264.0 - 386.088 * 0.014)).abs() < 1e-3);
+    assert!(
+        (num(&v.evidence, "vehicle speed at first contact") - (264.0 - 386.088 * 0.014)).abs()
+            < 1e-3
+    );
     // The run is 2 s; the printed history runs to 5 s: nothing after 2 s used.
-    assert!(v.summary.contains("rows after the run's 2000 ms are not used"), "{}", v.summary);
+    assert!(
+        v.summary
+            .contains("rows after the run's 2000 ms are not used"),
+        "{}",
+        v.summary
+    );
     // The hood never touches the head.
     let head = finding(&list, "reconstruct.contact_force", "panel 3 Hood vs H");
     assert_eq!(head.status, Status::NotApplicable);
-    assert!(head.summary.contains("closest approach 0.42 IN. at 96 ms"), "{}", head.summary);
+    assert!(
+        head.summary.contains("closest approach 0.42 IN. at 96 ms"),
+        "{}",
+        head.summary
+    );
     let st = finding(&list, "contact.stiffness", "plane 3 Hood vs segment 5 H");
     assert_eq!(st.status, Status::NotApplicable);
     // The bumper faces the pedestrian once the vehicle's initial position is used.
     let b = finding(&list, "geometry.planes", "plane 2 Bumper");
     assert!(b.status <= Status::Pass, "{}", b.summary);
-    assert!(!list.item("geometry.planes").unwrap().summary.contains("points away"));
+    assert!(!list
+        .item("geometry.planes")
+        .unwrap()
+        .summary
+        .contains("points away"));
     let _ = f;
 }
 
@@ -300,16 +438,36 @@ fn no_noise_anywhere() {
         let (f, list) = read(&p);
         let name = p.display().to_string();
         for item in &list.items {
-            assert!(item.summary.chars().count() <= 200, "{name}: {} summary has {} chars", item.id, item.summary.chars().count());
-            let mut statuses: Vec<(Status, &[Evidence], &str)> = vec![(item.status, &item.evidence, &item.summary)];
-            statuses.extend(item.findings.iter().map(|x| (x.status, x.evidence.as_slice(), x.summary.as_str())));
+            assert!(
+                item.summary.chars().count() <= 200,
+                "{name}: {} summary has {} chars",
+                item.id,
+                item.summary.chars().count()
+            );
+            let mut statuses: Vec<(Status, &[Evidence], &str)> =
+                vec![(item.status, &item.evidence, &item.summary)];
+            statuses.extend(
+                item.findings
+                    .iter()
+                    .map(|x| (x.status, x.evidence.as_slice(), x.summary.as_str())),
+            );
             for (s, ev, summary) in statuses {
                 if s != Status::Pass {
                     continue;
                 }
-                assert!(!summary.contains("over 0 samples"), "{name}: {}: {summary}", item.id);
+                assert!(
+                    !summary.contains("over 0 samples"),
+                    "{name}: {}: {summary}",
+                    item.id
+                );
                 for e in ev.iter().filter(|e| e.label.contains("sample")) {
-                    assert_ne!(e.value, Value::Number(0.0), "{name}: {} passes on zero samples ({})", item.id, e.label);
+                    assert_ne!(
+                        e.value,
+                        Value::Number(0.0),
+                        "{name}: {} passes on zero samples ({})",
+                        item.id,
+                        e.label
+                    );
                 }
             }
         }
@@ -320,7 +478,11 @@ fn no_noise_anywhere() {
                 continue;
             }
             if let Some(t) = rows.get(&e.span.line) {
-                assert!(*t <= end_ms + 1e-6, "{name}: {} cites a vehicle row at {t} ms after the run's end {end_ms} ms", e.label);
+                assert!(
+                    *t <= end_ms + 1e-6,
+                    "{name}: {} cites a vehicle row at {t} ms after the run's end {end_ms} ms",
+                    e.label
+                );
             }
         }
         let bodies = list

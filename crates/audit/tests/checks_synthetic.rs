@@ -160,12 +160,13 @@ fn duplicate_collinear_and_reversed_planes() {
         .find(|f| f.subject == "identical planes 1, 2")
         .unwrap();
     assert_eq!(grp.status, Status::Info);
-    assert!(grp.summary.contains("each one plane only"), "{}", grp.summary);
-    // The same segment (LT) on both identical planes: its force counts twice.
-    let both = dup.replace(
-        "0      2-  4          3- -3",
-        "0      2-  4          1-  1",
+    assert!(
+        grp.summary.contains("each one plane only"),
+        "{}",
+        grp.summary
     );
+    // The same segment (LT) on both identical planes: its force counts twice.
+    let both = dup.replace("0      2-  4          3- -3", "0      2-  4          1-  1");
     let l = audit_text(&both, Thresholds::default());
     let g = l.item("geometry.planes").unwrap();
     assert_eq!(g.status, Status::Fail, "{}", g.summary);

@@ -55,7 +55,12 @@ fn sled() {
         num(&f.evidence, "printed velocity, last row within the run"),
         -308.8704
     );
-    assert!(dv.summary.starts_with("vehicle deceleration table: Δv 308.87 IN./SEC. = 17.55 mph"), "{}", dv.summary);
+    assert!(
+        dv.summary
+            .starts_with("vehicle deceleration table: Δv 308.87 IN./SEC. = 17.55 mph"),
+        "{}",
+        dv.summary
+    );
     let claimed = run(&c.join("sled/sledout.aou"), Some("8.5mph"));
     assert_eq!(claimed.item("pulse.delta_v").unwrap().status, Status::Fail);
 
@@ -174,7 +179,12 @@ fn case_2657() {
     assert_eq!(list.item("run.completed").unwrap().status, Status::Pass);
     // A fall: the vehicle only gives the subject its walking speed.
     let dv = list.item("pulse.delta_v").unwrap();
-    assert!(dv.summary.starts_with("a fall: the subject starts with 24 IN./SEC. (2 ft/s"), "{}", dv.summary);
+    assert!(
+        dv.summary
+            .starts_with("a fall: the subject starts with 24 IN./SEC. (2 ft/s"),
+        "{}",
+        dv.summary
+    );
     assert!(!dv.summary.contains("Δv 0"), "{}", dv.summary);
 }
 
@@ -223,10 +233,18 @@ fn demo_backrest_fires_every_backrest_check() {
     assert_eq!(dv.status, Status::Pass, "{}", dv.summary);
     // The run simulates 150.88 in/s = 8.57 mph (ATB's rule); the trapezoid
     // gives 8.50 mph; the summary leads with the former.
-    let v = dv.findings.iter().find(|f| f.subject.starts_with("vehicle 1 ")).unwrap();
+    let v = dv
+        .findings
+        .iter()
+        .find(|f| f.subject.starts_with("vehicle 1 "))
+        .unwrap();
     assert!((num(&v.evidence, "|Δv| by the trapezoid rule") - 8.50).abs() < 0.005);
     assert!((num(&v.evidence, "|Δv| by ATB's rule") - 8.57).abs() < 0.005);
-    assert!(dv.summary.contains("Δv 150.88 IN./SEC. = 8.57 mph"), "{}", dv.summary);
+    assert!(
+        dv.summary.contains("Δv 150.88 IN./SEC. = 8.57 mph"),
+        "{}",
+        dv.summary
+    );
     let st = list.item("contact.stiffness").unwrap();
     let ct = st
         .findings

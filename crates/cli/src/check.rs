@@ -51,7 +51,12 @@ pub fn audit_one(
 }
 
 /// Print a checklist; 1 when an item failed.
-pub fn print(list: &Checklist, file: &atb_aou::AouFile, format: CheckFormat, out: &mut dyn Write) -> Result<u8, Fatal> {
+pub fn print(
+    list: &Checklist,
+    file: &atb_aou::AouFile,
+    format: CheckFormat,
+    out: &mut dyn Write,
+) -> Result<u8, Fatal> {
     match format {
         CheckFormat::Json => {
             serde_json::to_writer_pretty(&mut *out, list)?;

@@ -16,7 +16,13 @@ pub enum CompareFormat {
     Html,
 }
 
-pub fn run(a: &Path, b: &Path, format: CompareFormat, output: Option<&Path>, out: &mut dyn Write) -> Result<u8, Fatal> {
+pub fn run(
+    a: &Path,
+    b: &Path,
+    format: CompareFormat,
+    output: Option<&Path>,
+    out: &mut dyn Write,
+) -> Result<u8, Fatal> {
     let (ra, rb) = (Run::load(a)?, Run::load(b)?);
     let c = compare(&ra, &rb);
     let body = match format {
@@ -28,6 +34,9 @@ pub fn run(a: &Path, b: &Path, format: CompareFormat, output: Option<&Path>, out
         Some(p) => std::fs::write(p, body).map_err(|e| Fatal(format!("{}: {e}", p.display())))?,
         None => out.write_all(body.as_bytes())?,
     }
-    let differ = !c.inputs.is_empty() || c.channels.iter().any(|ch| ch.a_peak != ch.b_peak) || !c.only_a.is_empty() || !c.only_b.is_empty();
+    let differ = !c.inputs.is_empty()
+        || c.channels.iter().any(|ch| ch.a_peak != ch.b_peak)
+        || !c.only_a.is_empty()
+        || !c.only_b.is_empty();
     Ok(u8::from(differ))
 }

@@ -27,21 +27,33 @@ impl From<FormatArg> for DeckFormat {
     }
 }
 
-pub fn run(path: &Path, output: Option<&Path>, format: FormatArg, force: bool, out: &mut dyn Write) -> Result<u8, Fatal> {
+pub fn run(
+    path: &Path,
+    output: Option<&Path>,
+    format: FormatArg,
+    force: bool,
+    out: &mut dyn Write,
+) -> Result<u8, Fatal> {
     let file = atb_aou::read_path(path)?;
     let format = DeckFormat::from(format);
     let name = output
         .and_then(|o| o.file_name())
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| format!("{}.{}", stem(path), format.extension()));
-    let extras = EchoExtras { points: file.time_history_points(), postprocessor: file.postprocessor_controls() };
+    let extras = EchoExtras {
+        points: file.time_history_points(),
+        postprocessor: file.postprocessor_controls(),
+    };
     let r = regenerate(&file.cards, &extras, format, &name)?;
     let real = atb_deck::beside(path).and_then(|p| atb_deck::read_path(&p).ok());
     let report = side_report(path, &name, &r, real.as_ref());
     match output {
         Some(o) => {
             if o.exists() && !force {
-                return Err(Fatal(format!("{} exists; use --force to replace it", o.display())));
+                return Err(Fatal(format!(
+                    "{} exists; use --force to replace it",
+                    o.display()
+                )));
             }
             write(o, r.text.as_bytes())?;
             let side = PathBuf::from(format!("{}.defaults.md", o.display()));
@@ -67,7 +79,9 @@ pub fn run(path: &Path, output: Option<&Path>, format: FormatArg, force: bool, o
 }
 
 fn stem(p: &Path) -> String {
-    p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "case".into())
+    p.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "case".into())
 }
 
 fn write(p: &Path, bytes: &[u8]) -> Result<(), Fatal> {
@@ -82,7 +96,12 @@ fn cell(s: &str) -> String {
 }
 
 /// The side report in Markdown.
-pub fn side_report(aou: &Path, name: &str, r: &Regenerated, real: Option<&atb_deck::Deck>) -> String {
+pub fn side_report(
+    aou: &Path,
+    name: &str,
+    r: &Regenerated,
+    real: Option<&atb_deck::Deck>,
+) -> String {
     let mut s = format!("# {name}: regenerated from {}\n\n", aou.display());
     s.push_str(&format!(
         "Read back, the deck agrees with the echo in {} values ({} differences).\n\n",
@@ -90,12 +109,26 @@ pub fn side_report(aou: &Path, name: &str, r: &Regenerated, real: Option<&atb_de
         r.read_back.differences.len()
     ));
     for d in &r.read_back.differences {
-        s.push_str(&format!("- DIFFERS: {} {}: deck {} echo {}\n", d.card, d.field, d.deck, d.echo));
+        s.push_str(&format!(
+            "- DIFFERS: {} {}: deck {} echo {}\n",
+            d.card, d.field, d.deck, d.echo
+        ));
     }
     s.push_str("## Values the echo does not show, and what was written\n\n| card | field | written | why | echo |\n|---|---|---|---|---|\n");
     for d in &r.defaults {
-        let at = if d.span.line > 0 { d.span.to_string() } else { String::new() };
-        s.push_str(&format!("| {} | {} | {} | {} | {} |\n", cell(&d.card), cell(&d.field), cell(&d.written), cell(&d.reason), at));
+        let at = if d.span.line > 0 {
+            d.span.to_string()
+        } else {
+            String::new()
+        };
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | {} |\n",
+            cell(&d.card),
+            cell(&d.field),
+            cell(&d.written),
+            cell(&d.reason),
+            at
+        ));
     }
     if let Some(real) = real {
         let cmp = atb_deck::compare::regenerated_vs_deck(&real.cards, &r.cards);

@@ -79,15 +79,24 @@ fn deck_text(d: &atb_deck::Deck, path: &Path, out: &mut dyn Write) -> std::io::R
     let cite = |s: Span| d.cite(s.line);
     let name = |k: i64| d.cards.card_segment_name(k);
     cards_text(&d.cards, &cite, &name, out)?;
-    writeln!(out, "
-diagnostics")?;
+    writeln!(
+        out,
+        "
+diagnostics"
+    )?;
     writeln!(out, "  warnings {}", d.warnings.len())?;
     for w in &d.warnings {
         writeln!(out, "    {}: {}", d.cite(w.span.line), w.message)?;
     }
     writeln!(out, "  cards kept verbatim {}", d.cards.extra.len())?;
     for e in &d.cards.extra {
-        writeln!(out, "    {} ({}, after {})", e.card, d.cite(e.span.line), e.after)?;
+        writeln!(
+            out,
+            "    {} ({}, after {})",
+            e.card,
+            d.cite(e.span.line),
+            e.after
+        )?;
     }
     writeln!(out, "  unparsed lines {}", d.unparsed.len())?;
     for (line, text) in &d.unparsed {
@@ -114,7 +123,11 @@ fn cards_text(
     let h = &f.header;
     let u = &h.units;
     if !h.program_version.is_empty() {
-        writeln!(out, "  program      {} ({})", h.program_version, h.program_line)?;
+        writeln!(
+            out,
+            "  program      {} ({})",
+            h.program_version, h.program_line
+        )?;
     }
     writeln!(out, "  date         {}", h.date)?;
     writeln!(out, "  description  {}", h.description[0])?;
@@ -145,7 +158,10 @@ fn cards_text(
         writeln!(
             out,
             "  model        {:?}: {} segments, {} joints ({})",
-            b.title, b.segment_count, b.joint_count, cite(b.span)
+            b.title,
+            b.segment_count,
+            b.joint_count,
+            cite(b.span)
         )?;
     }
     writeln!(
@@ -156,7 +172,11 @@ fn cards_text(
         u.mass
     )?;
     for b in &f.bodies.list {
-        let subject = if f.bodies.subject() == Some(b) { ", the subject" } else { "" };
+        let subject = if f.bodies.subject() == Some(b) {
+            ", the subject"
+        } else {
+            ""
+        };
         writeln!(
             out,
             "    {} {}: {}, {} {}{subject} ({})",
@@ -174,16 +194,30 @@ fn cards_text(
                 atb_checks::checklist::fmt_num(h.weight),
                 u.mass,
                 h.stature
-                    .map(|s| format!(", standing stature {} {}", atb_checks::checklist::fmt_num(s), u.length))
+                    .map(|s| format!(
+                        ", standing stature {} {}",
+                        atb_checks::checklist::fmt_num(s),
+                        u.length
+                    ))
                     .unwrap_or_default()
             )?;
             if !h.attached.is_empty() {
-                writeln!(out, "      jointed to it, not counted: segments {:?}", h.attached)?;
+                writeln!(
+                    out,
+                    "      jointed to it, not counted: segments {:?}",
+                    h.attached
+                )?;
             }
         }
     }
     for v in &f.vehicle_segments.vehicles {
-        writeln!(out, "  vehicle segment {} {} (C-card group {})", v.segment, v.name, v.vehicle + 1)?;
+        writeln!(
+            out,
+            "  vehicle segment {} {} (C-card group {})",
+            v.segment,
+            v.name,
+            v.vehicle + 1
+        )?;
     }
     writeln!(out, "  ground segment  {} GRND", f.vehicle_segments.ground)?;
     for v in &f.vehicles {
@@ -203,7 +237,12 @@ fn cards_text(
         writeln!(
             out,
             "  {:3} {:20}  P1 {:?}  P2 {:?}  P3 {:?}  ({})",
-            p.number, p.name, a, b, c, cite(p.span)
+            p.number,
+            p.name,
+            a,
+            b,
+            c,
+            cite(p.span)
         )?;
     }
     writeln!(out, "\nfunctions ({})", f.functions.len())?;

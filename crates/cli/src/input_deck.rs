@@ -11,7 +11,12 @@ use crate::Fatal;
 /// Attach the deck for `aou` to `file` and `opts`: the one given (an error
 /// if it cannot be read), else the one beside the file (one that cannot be
 /// read is reported by `deck.echo_matches`, not fatal).
-pub fn attach(file: &mut AouFile, opts: &mut Options, aou: &Path, given: Option<&Path>) -> Result<(), Fatal> {
+pub fn attach(
+    file: &mut AouFile,
+    opts: &mut Options,
+    aou: &Path,
+    given: Option<&Path>,
+) -> Result<(), Fatal> {
     let (path, explicit) = match given {
         Some(p) => (p.to_path_buf(), true),
         None => match atb_deck::beside(aou) {

@@ -237,8 +237,10 @@ pub fn progress(n: usize, what: &str) -> Option<indicatif::ProgressBar> {
     }
     let b = indicatif::ProgressBar::new(n as u64);
     b.set_style(
-        indicatif::ProgressStyle::with_template(&format!("{{bar:40}} {{pos}}/{{len}} {what} {{msg}}"))
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        indicatif::ProgressStyle::with_template(&format!(
+            "{{bar:40}} {{pos}}/{{len}} {what} {{msg}}"
+        ))
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     Some(b)
 }
@@ -286,7 +288,12 @@ fn main() -> ExitCode {
                     files
                         .par_iter()
                         .map(|f| {
-                            let r = check::audit_one(f, claimed_dv.as_deref(), config.as_deref(), deck.as_deref());
+                            let r = check::audit_one(
+                                f,
+                                claimed_dv.as_deref(),
+                                config.as_deref(),
+                                deck.as_deref(),
+                            );
                             if let Some(b) = &bar {
                                 b.inc(1);
                             }
@@ -376,8 +383,27 @@ fn main() -> ExitCode {
             contact,
             format,
         } => dynamics::reconstruct_cmd(&file, contact.as_deref(), format, &mut out),
-        Command::Deck { file, output, format, force } => deck_cmd::run(&file, output.as_deref(), format, force, &mut out),
-        Command::Counterfactual { file, backrest, rate_terms, k, dv, table1, planes, output, format, atb, timeout, jobs, force } => rerun_cmd::counterfactual(
+        Command::Deck {
+            file,
+            output,
+            format,
+            force,
+        } => deck_cmd::run(&file, output.as_deref(), format, force, &mut out),
+        Command::Counterfactual {
+            file,
+            backrest,
+            rate_terms,
+            k,
+            dv,
+            table1,
+            planes,
+            output,
+            format,
+            atb,
+            timeout,
+            jobs,
+            force,
+        } => rerun_cmd::counterfactual(
             rerun_cmd::Args {
                 file: &file,
                 backrest: backrest.as_deref(),
@@ -395,8 +421,15 @@ fn main() -> ExitCode {
             },
             &mut out,
         ),
-        Command::Compare { a, b, format, output } => compare_cmd::run(&a, &b, format, output.as_deref(), &mut out),
-        Command::Grid { dir, output, force } => rerun_cmd::grid(&dir, output.as_deref(), force, &mut out),
+        Command::Compare {
+            a,
+            b,
+            format,
+            output,
+        } => compare_cmd::run(&a, &b, format, output.as_deref(), &mut out),
+        Command::Grid { dir, output, force } => {
+            rerun_cmd::grid(&dir, output.as_deref(), force, &mut out)
+        }
         Command::Series { file, unit, csv } => series::run(&file, unit, csv, &mut out),
     };
     let _ = out.flush();

@@ -33,7 +33,12 @@ fn stem(p: &Path) -> String {
 }
 
 /// Read, audit and build one case's report files.
-fn one(path: &Path, deck: Option<&Path>, grid: Option<&Path>, opts: &Options) -> Result<(Files, atb_checks::Checklist), Fatal> {
+fn one(
+    path: &Path,
+    deck: Option<&Path>,
+    grid: Option<&Path>,
+    opts: &Options,
+) -> Result<(Files, atb_checks::Checklist), Fatal> {
     let bytes = std::fs::read(path).map_err(|e| Fatal(format!("{}: {e}", path.display())))?;
     let mut file = atb_aou::read_path(path)?;
     let mut opts = opts.clone();

@@ -40,12 +40,17 @@ fn list(s: &str, f: fn(&str) -> Result<f64, Fatal>) -> Result<Vec<f64>, Fatal> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     let unit: String = parts
         .last()
-        .map(|p| p.trim_start_matches(|c: char| c.is_ascii_digit() || c == '.' || c == '-' || c == '+').to_string())
+        .map(|p| {
+            p.trim_start_matches(|c: char| c.is_ascii_digit() || c == '.' || c == '-' || c == '+')
+                .to_string()
+        })
         .unwrap_or_default();
     parts
         .iter()
         .map(|p| {
-            let bare = p.chars().all(|c| c.is_ascii_digit() || c == '.' || c == '-' || c == '+');
+            let bare = p
+                .chars()
+                .all(|c| c.is_ascii_digit() || c == '.' || c == '-' || c == '+');
             if bare {
                 f(&format!("{p}{unit}"))
             } else {
@@ -77,7 +82,11 @@ pub fn counterfactual(a: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
     let planes = match a.planes {
         Some(p) => p
             .split(',')
-            .map(|x| x.trim().parse::<i64>().map_err(|_| Fatal(format!("--planes {p:?}: expected plane numbers, e.g. 2,3"))))
+            .map(|x| {
+                x.trim()
+                    .parse::<i64>()
+                    .map_err(|_| Fatal(format!("--planes {p:?}: expected plane numbers, e.g. 2,3")))
+            })
             .collect::<Result<Vec<_>, _>>()?,
         None => Vec::new(),
     };
@@ -88,16 +97,28 @@ pub fn counterfactual(a: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
         dvs_mph: dvs,
         planes,
     };
-    if req.backrest_lb_in.is_none() && req.ks_lb_in.is_empty() && req.dvs_mph.is_empty() && !req.rate_terms_off {
+    if req.backrest_lb_in.is_none()
+        && req.ks_lb_in.is_empty()
+        && req.dvs_mph.is_empty()
+        && !req.rate_terms_off
+    {
         return Err(Fatal("counterfactual: name what changes: --backrest, --rate-terms off, --k, --dv or --table1".into()));
     }
-    let source = a.file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let source = a
+        .file
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let t = atb_checks::Thresholds::default();
     let m = atb_rerun::write_decks(&file, &source, &req, a.format.into(), &t, a.output, a.force)?;
-    let atb_name = a.atb.map(|p| p.display().to_string()).unwrap_or_else(|| "/path/to/atb".into());
+    let atb_name = a
+        .atb
+        .map(|p| p.display().to_string())
+        .unwrap_or_else(|| "/path/to/atb".into());
     let script = run_script(&m);
     let script_path = a.output.join("run-all.sh");
-    std::fs::write(&script_path, script).map_err(|e| Fatal(format!("{}: {e}", script_path.display())))?;
+    std::fs::write(&script_path, script)
+        .map_err(|e| Fatal(format!("{}: {e}", script_path.display())))?;
     writeln!(
         out,
         "{}: {} deck(s) and manifest.json in {} (the regenerated original in {}; {} value(s) the echo does not show are listed in the manifest)",
@@ -114,17 +135,34 @@ pub fn counterfactual(a: Args<'_>, out: &mut dyn Write) -> Result<u8, Fatal> {
         writeln!(out, "  … and {} more", m.runs.len() - 3)?;
     }
     let Some(atb) = a.atb else {
-        writeln!(out, "Run each deck with your ATB, each in its own directory, e.g.:")?;
+        writeln!(
+            out,
+            "Run each deck with your ATB, each in its own directory, e.g.:"
+        )?;
         if let Some(r) = m.runs.first() {
-            writeln!(out, "  cd {} && {}", a.output.display(), command_line(&m, r, &atb_name))?;
+            writeln!(
+                out,
+                "  cd {} && {}",
+                a.output.display(),
+                command_line(&m, r, &atb_name)
+            )?;
         }
-        writeln!(out, "or all of them: ATB=/path/to/atb sh {}", script_path.display())?;
+        writeln!(
+            out,
+            "or all of them: ATB=/path/to/atb sh {}",
+            script_path.display()
+        )?;
         writeln!(out, "then: atb-audit grid {}", a.output.display())?;
         return Ok(0);
     };
-    let spec = RunSpec { atb: atb.to_path_buf(), timeout: Duration::from_secs(a.timeout_s), jobs: a.jobs };
+    let spec = RunSpec {
+        atb: atb.to_path_buf(),
+        timeout: Duration::from_secs(a.timeout_s),
+        jobs: a.jobs,
+    };
     let bar = crate::progress(m.runs.len(), "ATB runs");
-    let done = |r: &atb_rerun::manifest::Run, _: &Result<atb_rerun::runner::RunOutcome, atb_rerun::RerunError>| {
+    let done = |r: &atb_rerun::manifest::Run,
+                _: &Result<atb_rerun::runner::RunOutcome, atb_rerun::RerunError>| {
         if let Some(b) = &bar {
             b.set_message(r.name.clone());
             b.inc(1);
@@ -151,9 +189,16 @@ fn run_script(m: &atb_rerun::Manifest) -> String {
     s
 }
 
-pub fn grid(dir: &Path, output: Option<&Path>, force: bool, out: &mut dyn Write) -> Result<u8, Fatal> {
+pub fn grid(
+    dir: &Path,
+    output: Option<&Path>,
+    force: bool,
+    out: &mut dyn Write,
+) -> Result<u8, Fatal> {
     let g = ingest(dir)?;
-    let target: PathBuf = output.map(Path::to_path_buf).unwrap_or_else(|| dir.join("results"));
+    let target: PathBuf = output
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| dir.join("results"));
     let files = atb_report::rerun::grid_files(&g);
     atb_report::write_atomic(&target, &files, force || output.is_none())?;
     write!(out, "{}", atb_report::rerun::table_markdown(&g))?;
@@ -161,7 +206,11 @@ pub fn grid(dir: &Path, output: Option<&Path>, force: bool, out: &mut dyn Write)
         writeln!(out, "  {b}")?;
     }
     writeln!(out, "→ {}", target.join("index.html").display())?;
-    let usable = g.runs.iter().filter(|r| r.status != RunStatus::Failed && r.peak_shear_lb.is_some()).count();
+    let usable = g
+        .runs
+        .iter()
+        .filter(|r| r.status != RunStatus::Failed && r.peak_shear_lb.is_some())
+        .count();
     if usable == 0 {
         writeln!(out, "no run has a usable result yet")?;
     }

@@ -56,10 +56,23 @@ fn sled_fails_with_exit_1_and_json_schema() {
     let dv = items.iter().find(|i| i["id"] == "pulse.delta_v").unwrap();
     assert_eq!(dv["status"], "fail");
     // sled.ain lies beside sledout.aou: the echo matches it.
-    let deck = items.iter().find(|i| i["id"] == "deck.echo_matches").unwrap();
+    let deck = items
+        .iter()
+        .find(|i| i["id"] == "deck.echo_matches")
+        .unwrap();
     assert_eq!(deck["status"], "pass", "{}", deck["summary"]);
-    assert!(deck["summary"].as_str().unwrap().starts_with("sled.ain: all 2204 values agree"), "{}", deck["summary"]);
-    assert_eq!(v["companion_files"].as_array().unwrap().last().unwrap(), "sled.ain");
+    assert!(
+        deck["summary"]
+            .as_str()
+            .unwrap()
+            .starts_with("sled.ain: all 2204 values agree"),
+        "{}",
+        deck["summary"]
+    );
+    assert_eq!(
+        v["companion_files"].as_array().unwrap().last().unwrap(),
+        "sled.ain"
+    );
 }
 
 #[test]

@@ -124,10 +124,20 @@ fn series_of_a_missing_unit_exits_2() {
 #[test]
 fn dump_and_check_agree_on_counts() {
     for p in all_aou() {
-        let (code, out, err) = run_os(&["dump".as_ref(), p.as_os_str(), "--format".as_ref(), "json".as_ref()]);
+        let (code, out, err) = run_os(&[
+            "dump".as_ref(),
+            p.as_os_str(),
+            "--format".as_ref(),
+            "json".as_ref(),
+        ]);
         assert_eq!(code, 0, "{}: {err}", p.display());
         let d: serde_json::Value = serde_json::from_str(&out).unwrap();
-        let (_, out, _) = run_os(&["check".as_ref(), p.as_os_str(), "--format".as_ref(), "json".as_ref()]);
+        let (_, out, _) = run_os(&[
+            "check".as_ref(),
+            p.as_os_str(),
+            "--format".as_ref(),
+            "json".as_ref(),
+        ]);
         let c: serde_json::Value = serde_json::from_str(&out).unwrap();
         let subject = c["items"]
             .as_array()
@@ -147,16 +157,39 @@ fn dump_and_check_agree_on_counts() {
             .as_array()
             .unwrap()
             .iter()
-            .filter(|e| e["label"].as_str().unwrap().contains(" weight") && e["label"].as_str().unwrap().contains("segment "))
+            .filter(|e| {
+                e["label"].as_str().unwrap().contains(" weight")
+                    && e["label"].as_str().unwrap().contains("segment ")
+            })
             .count();
-        assert_eq!(weights, d["segments"].as_array().unwrap().len(), "{}", p.display());
+        assert_eq!(
+            weights,
+            d["segments"].as_array().unwrap().len(),
+            "{}",
+            p.display()
+        );
         // The dump text names the same bodies and the same subject.
         let (_, text, _) = run_os(&["dump".as_ref(), p.as_os_str()]);
-        assert!(text.contains(&format!("  bodies       {} ", bodies.len())), "{}: {text}", p.display());
+        assert!(
+            text.contains(&format!("  bodies       {} ", bodies.len())),
+            "{}: {text}",
+            p.display()
+        );
         if let Some(k) = d["bodies"]["subject"].as_u64() {
             let name = bodies[k as usize]["name"].as_str().unwrap();
-            assert!(text.contains(&format!("{name}: ")) && text.contains("the subject"), "{}", p.display());
-            assert!(subject["summary"].as_str().unwrap().contains(&format!("subject {name}")), "{}", p.display());
+            assert!(
+                text.contains(&format!("{name}: ")) && text.contains("the subject"),
+                "{}",
+                p.display()
+            );
+            assert!(
+                subject["summary"]
+                    .as_str()
+                    .unwrap()
+                    .contains(&format!("subject {name}")),
+                "{}",
+                p.display()
+            );
         }
     }
 }

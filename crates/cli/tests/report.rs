@@ -165,8 +165,14 @@ fn demo_report() {
     assert_eq!(status("function.rate_factor_shape"), "warn");
     assert_eq!(status("function.example_fingerprint"), "warn");
     assert_eq!(status("pulse.delta_v"), "pass");
-    assert!(html.contains("8.57 mph"), "Δv 8.57 mph (ATB's rule) in the page");
-    assert!(html.contains("vehicle deceleration table"), "crash delivery in the summary");
+    assert!(
+        html.contains("8.57 mph"),
+        "Δv 8.57 mph (ATB's rule) in the page"
+    );
+    assert!(
+        html.contains("vehicle deceleration table"),
+        "crash delivery in the summary"
+    );
     let amp = std::fs::read_to_string(out.join("figures/rod-amplification.svg")).unwrap();
     assert!(
         amp.contains("this case: modelled 1480 over measured 50 lb/in"),
@@ -241,7 +247,10 @@ fn every_corpus_file_reports() {
         let rod = out.join("figures/rod-shear-vs-dv.svg").is_file();
         assert_eq!(rod, rel.starts_with("sled"), "{rel}: rod figures");
         if !rod {
-            assert!(html.contains("Not drawn for this case: "), "{rel}: reason for no rod model");
+            assert!(
+                html.contains("Not drawn for this case: "),
+                "{rel}: reason for no rod model"
+            );
         }
         if rel.starts_with("2657") {
             assert!(
@@ -425,8 +434,14 @@ fn markdown_escapes_file_text() {
         for raw in ["<svg", "<b>", "*bold*", "`c`", "|`", "`|", "=alert(3)"] {
             assert!(!md.contains(raw), "{f}: raw {raw:?} acts as markup");
         }
-        assert!(md.contains("&lt;svg onload\\=alert\\(3\\)"), "{f}: the plane name, escaped");
-        assert!(md.contains("\\*bold\\*\\|\\`c\\`\\|&lt;b&gt;x&lt;/b&gt;"), "{f}: the function title, escaped");
+        assert!(
+            md.contains("&lt;svg onload\\=alert\\(3\\)"),
+            "{f}: the plane name, escaped"
+        );
+        assert!(
+            md.contains("\\*bold\\*\\|\\`c\\`\\|&lt;b&gt;x&lt;/b&gt;"),
+            "{f}: the function title, escaped"
+        );
     }
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(!html.contains("<svg onload"), "raw svg in the page");
@@ -446,7 +461,10 @@ fn other_case_kinds_report() {
         let (code, _, err) = report(&[p.to_str().unwrap(), "-o", out.to_str().unwrap()]);
         assert_eq!(code, 0, "{name}: {err}");
         let html = check_report(&out, &["initial-side", "initial-front", "initial-top"]);
-        assert!(!out.join("figures/rod-shear-vs-dv.svg").exists(), "{name}: no rod model");
+        assert!(
+            !out.join("figures/rod-shear-vs-dv.svg").exists(),
+            "{name}: no rod model"
+        );
         assert!(html.contains("Not drawn for this case: "), "{name}");
         assert!(html.contains("crash delivery"), "{name}");
     }

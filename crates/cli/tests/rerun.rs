@@ -24,19 +24,32 @@ fn grid_dir(name: &str) -> std::path::PathBuf {
     ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("6 deck(s) and manifest.json"), "{out}");
-    assert!(out.contains("printf 'y\\n\\nl\\nrear-impact-demo\\nrear-impact-demo\\n'"), "{out}");
+    assert!(
+        out.contains("printf 'y\\n\\nl\\nrear-impact-demo\\nrear-impact-demo\\n'"),
+        "{out}"
+    );
     d.join("grid")
 }
 
 fn copy_output(grid: &Path, run: &str, fixture: &str) {
     std::fs::copy(
-        repo().join("fixtures/demo-grid").join(fixture).join("rear-impact-demo.aou"),
+        repo()
+            .join("fixtures/demo-grid")
+            .join(fixture)
+            .join("rear-impact-demo.aou"),
         grid.join(run).join("rear-impact-demo.aou"),
     )
     .unwrap();
 }
 
-const RUNS: [&str; 6] = ["k50-dv4", "k50-dv8", "k200-dv4", "k200-dv8", "k1000-dv4", "k1000-dv8"];
+const RUNS: [&str; 6] = [
+    "k50-dv4",
+    "k50-dv8",
+    "k200-dv4",
+    "k200-dv8",
+    "k1000-dv4",
+    "k1000-dv8",
+];
 
 #[test]
 fn counterfactual_decks_read_back_with_dump() {
@@ -45,14 +58,33 @@ fn counterfactual_decks_read_back_with_dump() {
     let (code, out, err) = run(&["dump", deck.to_str().unwrap(), "--format", "json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    let f22 = v["cards"]["functions"].as_array().unwrap().iter().find(|f| f["number"] == 22).unwrap();
+    let f22 = v["cards"]["functions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["number"] == 22)
+        .unwrap();
     assert_eq!(f22["title"], "LINEAR K=200 LB/IN");
-    assert_eq!(f22["parts"][0]["points"][1], serde_json::json!([4.0, 800.0]));
-    for c in v["cards"]["plane_contacts"].as_array().unwrap().iter().filter(|c| c["plane"] == 2) {
+    assert_eq!(
+        f22["parts"][0]["points"][1],
+        serde_json::json!([4.0, 800.0])
+    );
+    for c in v["cards"]["plane_contacts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["plane"] == 2)
+    {
         assert_eq!(c["functions"], serde_json::json!([22, 0, 0, 0, 14]));
     }
-    let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(g.join("manifest.json")).unwrap()).unwrap();
-    let run = m["runs"].as_array().unwrap().iter().find(|r| r["name"] == "k200-dv8").unwrap();
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(g.join("manifest.json")).unwrap()).unwrap();
+    let run = m["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["name"] == "k200-dv8")
+        .unwrap();
     // The pulse scaled to 8 mph from the demo's own Δv (8.5 mph by the
     // trapezoid rule, 8.57 by ATB's quadratic pairs): its peak of −6.14 G scales.
     let scale = run["scale"].as_f64().unwrap();
@@ -66,7 +98,11 @@ fn counterfactual_decks_read_back_with_dump() {
         .fold(0.0, f64::min);
     assert!((peak - (-6.14 * scale)).abs() < 1e-4, "{peak}");
     assert_eq!(run["k_lb_in"], 200.0);
-    assert!(run["changes"].as_array().unwrap().iter().any(|c| c["card"] == "C.3" && c["echo"]["line"].as_u64().unwrap() > 0));
+    assert!(run["changes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|c| c["card"] == "C.3" && c["echo"]["line"].as_u64().unwrap() > 0));
     assert!(g.join("run-all.sh").exists());
 }
 
@@ -82,10 +118,27 @@ fn grid_reads_table1_with_the_rod_model_alongside() {
     assert!(out.starts_with("| k (lb/in) | 4 mph | 8 mph |"), "{out}");
     assert!(out.contains("| 1000 | 38.7 (rod "), "{out}");
     // The run with convergence failures is marked.
-    assert!(out.contains("| 50 | 34.5 (rod ") && out.contains("103.1 † (rod "), "{out}");
-    assert!(out.contains("k50-dv8: did not converge — 2 convergence failure(s), the first at 0.058 s on UT"), "{out}");
+    assert!(
+        out.contains("| 50 | 34.5 (rod ") && out.contains("103.1 † (rod "),
+        "{out}"
+    );
+    assert!(
+        out.contains(
+            "k50-dv8: did not converge — 2 convergence failure(s), the first at 0.058 s on UT"
+        ),
+        "{out}"
+    );
     let res = g.join("results");
-    for f in ["table1.md", "table1.csv", "index.html", "grid.json", "figures/grid-shear-vs-dv.svg", "figures/grid-iso-shear.svg", "figures/grid-amplification.svg", "figures/grid-amplification.csv"] {
+    for f in [
+        "table1.md",
+        "table1.csv",
+        "index.html",
+        "grid.json",
+        "figures/grid-shear-vs-dv.svg",
+        "figures/grid-iso-shear.svg",
+        "figures/grid-amplification.svg",
+        "figures/grid-amplification.csv",
+    ] {
         assert!(res.join(f).exists(), "{f}");
     }
     let csv = std::fs::read_to_string(res.join("table1.csv")).unwrap();
@@ -94,23 +147,41 @@ fn grid_reads_table1_with_the_rod_model_alongside() {
     let cols: Vec<&str> = row.split(',').collect();
     assert_eq!(cols[3], "completed");
     assert!((cols[4].parse::<f64>().unwrap() - 38.7).abs() < 1e-9);
-    assert!(cols[6].parse::<f64>().unwrap() > 0.0, "the rod prediction: {row}");
-    assert!(row.ends_with(",\"k1000-dv4/rear-impact-demo.aou, page 12, line 368\","), "{row}");
-    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(res.join("grid.json")).unwrap()).unwrap();
+    assert!(
+        cols[6].parse::<f64>().unwrap() > 0.0,
+        "the rod prediction: {row}"
+    );
+    assert!(
+        row.ends_with(",\"k1000-dv4/rear-impact-demo.aou, page 12, line 368\","),
+        "{row}"
+    );
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(res.join("grid.json")).unwrap()).unwrap();
     assert!(!j["contours_atb"].as_array().unwrap().is_empty());
     assert!(j["contours_atb_absent"].is_null());
     // The rod model's amplification of 1000 over 50 lb/in grows like √20.
-    let amp = j["amplification"].as_array().unwrap().iter().find(|a| a["k_lb_in"] == 50.0 && a["dv_mph"] == 8.0).unwrap();
+    let amp = j["amplification"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["k_lb_in"] == 50.0 && a["dv_mph"] == 8.0)
+        .unwrap();
     let rod = amp["rod"].as_f64().unwrap();
     assert!(rod > 3.5 && rod < 4.6, "{rod}");
     let svg = std::fs::read_to_string(res.join("figures/grid-shear-vs-dv.svg")).unwrap();
-    assert!(svg.contains("ATB, k = 50 lb/in") && svg.contains("dashed: rod model"), "figure legend");
+    assert!(
+        svg.contains("ATB, k = 50 lb/in") && svg.contains("dashed: rod model"),
+        "figure legend"
+    );
 }
 
 #[test]
 fn grid_marks_failed_and_missing_runs() {
     let g = grid_dir("failed");
-    for r in RUNS.iter().filter(|r| **r != "k200-dv4" && **r != "k1000-dv8") {
+    for r in RUNS
+        .iter()
+        .filter(|r| **r != "k200-dv4" && **r != "k1000-dv8")
+    {
         copy_output(&g, r, r);
     }
     copy_output(&g, "k1000-dv8", "failed");
@@ -119,9 +190,14 @@ fn grid_marks_failed_and_missing_runs() {
     assert!(out.contains("| 200 | not run (rod "), "{out}");
     assert!(out.contains("| failed (rod "), "{out}");
     assert!(out.contains("k1000-dv8: failed — no elapsed-CPU page: the run stopped early; its histories end at 60 ms"), "{out}");
-    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(g.join("results/grid.json")).unwrap()).unwrap();
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(g.join("results/grid.json")).unwrap())
+            .unwrap();
     assert!(j["contours_atb"].as_array().unwrap().is_empty());
-    assert!(j["contours_atb_absent"].as_str().unwrap().starts_with("2 grid point(s)"));
+    assert!(j["contours_atb_absent"]
+        .as_str()
+        .unwrap()
+        .starts_with("2 grid point(s)"));
     assert!(!j["contours_rod"].as_array().unwrap().is_empty());
 }
 
@@ -147,7 +223,17 @@ fn counterfactual_runs_a_users_atb_and_reads_the_grid() {
     std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
     let grid = d.join("grid");
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_atb-audit"))
-        .args(["counterfactual", &demo(), "--k", "50,200,1000lb/in", "--dv", "4,8mph", "--rate-terms", "off", "-o"])
+        .args([
+            "counterfactual",
+            &demo(),
+            "--k",
+            "50,200,1000lb/in",
+            "--dv",
+            "4,8mph",
+            "--rate-terms",
+            "off",
+            "-o",
+        ])
         .arg(&grid)
         .arg("--atb")
         .arg(&fake)
@@ -155,13 +241,21 @@ fn counterfactual_runs_a_users_atb_and_reads_the_grid() {
         .env("FIXTURE_GRID", repo().join("fixtures/demo-grid"))
         .output()
         .unwrap();
-    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
     assert_eq!(out.status.code(), Some(0), "{stdout}\n{stderr}");
     assert!(stdout.contains("| 50 | 34.5 (rod "), "{stdout}");
-    assert!(stdout.contains("k1000-dv8: failed — ATB was stopped after"), "{stdout}");
+    assert!(
+        stdout.contains("k1000-dv8: failed — ATB was stopped after"),
+        "{stdout}"
+    );
     let console = std::fs::read_to_string(grid.join("k50-dv4/atb-console.txt")).unwrap();
     assert!(console.contains("ATB ran rear-impact-demo"), "{console}");
-    let outcome: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(grid.join("k50-dv4/atb-run.json")).unwrap()).unwrap();
+    let outcome: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(grid.join("k50-dv4/atb-run.json")).unwrap())
+            .unwrap();
     assert_eq!(outcome["exit_code"], 1);
     assert_eq!(outcome["timed_out"], false);
     assert!(grid.join("results/table1.md").exists());
@@ -182,11 +276,22 @@ fn report_says_how_to_rerun_and_shows_a_grid() {
     for r in RUNS {
         copy_output(&g, r, r);
     }
-    let (code, _, err) = run(&["report", &demo(), "-o", out_dir.to_str().unwrap(), "--force", "--grid", g.to_str().unwrap()]);
+    let (code, _, err) = run(&[
+        "report",
+        &demo(),
+        "-o",
+        out_dir.to_str().unwrap(),
+        "--force",
+        "--grid",
+        g.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
     let html = std::fs::read_to_string(out_dir.join("index.html")).unwrap();
     assert!(html.contains("Results of the grid"));
-    assert!(html.contains("<td>38.7 (rod "), "ATB's k = 1000, 4 mph cell");
+    assert!(
+        html.contains("<td>38.7 (rod "),
+        "ATB's k = 1000, 4 mph cell"
+    );
     assert!(html.contains("id=\"fig-grid-iso-shear\""));
     assert!(out_dir.join("figures/grid-amplification.svg").exists());
     assert!(out_dir.join("data/grid-amplification.csv").exists());
@@ -195,12 +300,20 @@ fn report_says_how_to_rerun_and_shows_a_grid() {
     // A fall with no seat back: no backrest re-run, and the report says why.
     if let Some(c) = corpus() {
         let fall_dir = d.join("fall-audit");
-        let (code, _, err) = run(&["report", c.join("2657/2657_4.aou").to_str().unwrap(), "-o", fall_dir.to_str().unwrap()]);
+        let (code, _, err) = run(&[
+            "report",
+            c.join("2657/2657_4.aou").to_str().unwrap(),
+            "-o",
+            fall_dir.to_str().unwrap(),
+        ]);
         assert!(code <= 1, "{err}");
         let html = std::fs::read_to_string(fall_dir.join("index.html")).unwrap();
         let sec = &html[html.find("<h2>Re-run it</h2>").unwrap()..];
         assert!(sec.contains("no plane title names a seat back"));
         assert!(sec.contains("no Δv grid: this case is a fall"));
-        assert!(!sec[..sec.find("</section>").unwrap()].contains("counterfactual 2657_4.aou"), "no command applies");
+        assert!(
+            !sec[..sec.find("</section>").unwrap()].contains("counterfactual 2657_4.aou"),
+            "no command applies"
+        );
     }
 }

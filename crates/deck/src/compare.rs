@@ -62,7 +62,11 @@ fn num_text(x: f64) -> String {
 impl Cmp {
     fn num(&mut self, card: &str, field: &str, d: f64, e: f64, tol: f64, ds: Span, es: Span) {
         if e.is_nan() {
-            self.skip(card, field, "not printed by the echo (overflowed its field)");
+            self.skip(
+                card,
+                field,
+                "not printed by the echo (overflowed its field)",
+            );
             return;
         }
         if d.is_nan() {
@@ -117,7 +121,16 @@ impl Cmp {
         }
     }
 
-    fn v3(&mut self, card: &str, field: &str, d: [f64; 3], e: [f64; 3], tol: f64, ds: Span, es: Span) {
+    fn v3(
+        &mut self,
+        card: &str,
+        field: &str,
+        d: [f64; 3],
+        e: [f64; 3],
+        tol: f64,
+        ds: Span,
+        es: Span,
+    ) {
         for ((axis, x), y) in ["x", "y", "z"].iter().zip(d).zip(e) {
             self.num(card, &format!("{field} {axis}"), x, y, tol, ds, es);
         }
@@ -134,7 +147,11 @@ impl Cmp {
     /// An item one side has and the other has not.
     fn presence(&mut self, card: &str, in_deck: bool, span: Span) {
         self.out.compared += 1;
-        let (d, e) = if in_deck { ("present", "absent") } else { ("absent", "present") };
+        let (d, e) = if in_deck {
+            ("present", "absent")
+        } else {
+            ("absent", "present")
+        };
         self.out.differences.push(Difference {
             card: card.into(),
             field: "card".into(),
@@ -225,7 +242,14 @@ const F6: f64 = 5e-7;
 
 /// Compare a deck's cards with an echo's.
 pub fn deck_vs_echo(deck: &Cards, echo: &Cards) -> Comparison {
-    run(Cmp { out: Comparison::default(), decks: false }, deck, echo)
+    run(
+        Cmp {
+            out: Comparison::default(),
+            decks: false,
+        },
+        deck,
+        echo,
+    )
 }
 
 /// Compare a deck with one regenerated from its run's echo: every value
@@ -233,7 +257,14 @@ pub fn deck_vs_echo(deck: &Cards, echo: &Cards) -> Comparison {
 /// print precision; any other is a default of the side report, see
 /// [`crate::echo::explain`]).
 pub fn regenerated_vs_deck(deck: &Cards, regenerated: &Cards) -> Comparison {
-    run(Cmp { out: Comparison::default(), decks: true }, deck, regenerated)
+    run(
+        Cmp {
+            out: Comparison::default(),
+            decks: true,
+        },
+        deck,
+        regenerated,
+    )
 }
 
 /// Two runs' cards of the same kind (two echoes, or two decks): every
@@ -241,7 +272,14 @@ pub fn regenerated_vs_deck(deck: &Cards, regenerated: &Cards) -> Comparison {
 /// index, planes, ellipsoids and functions by number, contacts by their
 /// plane or segment pair), with what only one side has.
 pub fn cards(a: &Cards, b: &Cards) -> Comparison {
-    run(Cmp { out: Comparison::default(), decks: true }, a, b)
+    run(
+        Cmp {
+            out: Comparison::default(),
+            decks: true,
+        },
+        a,
+        b,
+    )
 }
 
 fn run(mut c: Cmp, deck: &Cards, echo: &Cards) -> Comparison {
@@ -259,9 +297,20 @@ fn run(mut c: Cmp, deck: &Cards, echo: &Cards) -> Comparison {
 fn header(c: &mut Cmp, d: &Cards, e: &Cards) {
     let (dh, eh) = (&d.header, &e.header);
     c.text("A.1", "date", &dh.date, &eh.date, dh.span, eh.span);
-    let lines = dh.description.iter().zip(&eh.description).zip(dh.description_spans.iter().zip(&eh.description_spans));
+    let lines = dh
+        .description
+        .iter()
+        .zip(&eh.description)
+        .zip(dh.description_spans.iter().zip(&eh.description_spans));
     for (k, ((a, b), (sa, sb))) in lines.enumerate() {
-        c.text("A.1", &format!("description line {}", k + 1), a, b, *sa, *sb);
+        c.text(
+            "A.1",
+            &format!("description line {}", k + 1),
+            a,
+            b,
+            *sa,
+            *sb,
+        );
     }
     let (ds, es) = (dh.units_span, eh.units_span);
     c.text("A.3", "UNITL", &dh.units.length, &eh.units.length, ds, es);
@@ -269,21 +318,43 @@ fn header(c: &mut Cmp, d: &Cards, e: &Cards) {
     c.text("A.3", "UNITT", &dh.units.time, &eh.units.time, ds, es);
     c.v3("A.3", "gravity", dh.gravity, eh.gravity, F4, ds, es);
     // G = 0 on the card means |gravity| (INPUT_ACARDS).
-    let g = |h: &atb_model::Header| if h.g == 0.0 { nalgebra_norm(h.gravity) } else { h.g };
+    let g = |h: &atb_model::Header| {
+        if h.g == 0.0 {
+            nalgebra_norm(h.gravity)
+        } else {
+            h.g
+        }
+    };
     let eg = if c.decks { g(eh) } else { eh.g };
     c.num("A.3", "G", g(dh), eg, F4, ds, es);
     let (ds, es) = (dh.integration_span, eh.integration_span);
     c.int("A.4", "NDINT", dh.ndint, eh.ndint, ds, es);
     c.int("A.4", "NSTEPS", dh.nsteps, eh.nsteps, ds, es);
-    for (f, a, b) in [("DT", dh.dt, eh.dt), ("H0", dh.h0, eh.h0), ("HMAX", dh.hmax, eh.hmax), ("HMIN", dh.hmin, eh.hmin)] {
+    for (f, a, b) in [
+        ("DT", dh.dt, eh.dt),
+        ("H0", dh.h0, eh.h0),
+        ("HMAX", dh.hmax, eh.hmax),
+        ("HMIN", dh.hmin, eh.hmin),
+    ] {
         c.num("A.4", f, a, b, F6, ds, es);
     }
     for k in 0..36 {
         let a = dh.nprt.get(k).copied().unwrap_or(0);
         let b = eh.nprt.get(k).copied().unwrap_or(0);
         // NPRT(36) is forced to 1.
-        let (a, b) = if k == 35 { (1, if c.decks { 1 } else { b }) } else { (a, b) };
-        c.int("A.5", &format!("NPRT({})", k + 1), a, b, dh.nprt_span, eh.nprt_span);
+        let (a, b) = if k == 35 {
+            (1, if c.decks { 1 } else { b })
+        } else {
+            (a, b)
+        };
+        c.int(
+            "A.5",
+            &format!("NPRT({})", k + 1),
+            a,
+            b,
+            dh.nprt_span,
+            eh.nprt_span,
+        );
     }
 }
 
@@ -299,31 +370,93 @@ fn bcards(c: &mut Cmp, d: &Cards, e: &Cards) {
         }
     }
     {
-        let name = |g: &atb_model::Segment| (format!("B.2 segment {} {}", g.index, g.symbol.trim()), g.span);
+        let name = |g: &atb_model::Segment| {
+            (
+                format!("B.2 segment {} {}", g.index, g.symbol.trim()),
+                g.span,
+            )
+        };
         for (a, b) in c.pairs(&d.segments, &e.segments, |g| g.index, name) {
             let card = format!("B.2 segment {} {}", a.index, a.symbol.trim());
             c.text(&card, "symbol", &a.symbol, &b.symbol, a.span, b.span);
             c.num(&card, "weight", a.weight, b.weight, F3, a.span, b.span);
             c.v3(&card, "moments", a.moments, b.moments, F4, a.span, b.span);
-            c.v3(&card, "semi-axes", a.semiaxes, b.semiaxes, F3, a.span, b.span);
-            c.v3(&card, "ellipsoid centre", a.center, b.center, F3, a.span, b.span);
-            c.v3(&card, "principal axes", a.principal_axes_deg, b.principal_axes_deg, F2, a.span, b.span);
+            c.v3(
+                &card,
+                "semi-axes",
+                a.semiaxes,
+                b.semiaxes,
+                F3,
+                a.span,
+                b.span,
+            );
+            c.v3(
+                &card,
+                "ellipsoid centre",
+                a.center,
+                b.center,
+                F3,
+                a.span,
+                b.span,
+            );
+            c.v3(
+                &card,
+                "principal axes",
+                a.principal_axes_deg,
+                b.principal_axes_deg,
+                F2,
+                a.span,
+                b.span,
+            );
             if c.decks {
                 c.int(&card, "LPMI", a.lpmi, b.lpmi, a.span, b.span);
             }
         }
     }
     {
-        let name = |j: &atb_model::Joint| (format!("B.3 joint {} {}", j.index, j.symbol.trim()), j.span);
+        let name =
+            |j: &atb_model::Joint| (format!("B.3 joint {} {}", j.index, j.symbol.trim()), j.span);
         for (a, b) in c.pairs(&d.joints, &e.joints, |j| j.index, name) {
             let card = format!("B.3 joint {} {}", a.index, a.symbol.trim());
             c.text(&card, "symbol", &a.symbol, &b.symbol, a.span, b.span);
             c.int(&card, "JNT", a.parent, b.parent, a.span, b.span);
             c.int(&card, "JTYPE", a.pin, b.pin, a.span, b.span);
-            c.v3(&card, "location in JNT", a.location_parent, b.location_parent, F3, a.span, b.span);
-            c.v3(&card, "location in J+1", a.location_child, b.location_child, F3, a.span, b.span);
-            c.v3(&card, "axes in JNT", a.axes_parent.angles_deg, b.axes_parent.angles_deg, F2, a.span, b.span);
-            c.v3(&card, "axes in J+1", a.axes_child.angles_deg, b.axes_child.angles_deg, F2, a.span, b.span);
+            c.v3(
+                &card,
+                "location in JNT",
+                a.location_parent,
+                b.location_parent,
+                F3,
+                a.span,
+                b.span,
+            );
+            c.v3(
+                &card,
+                "location in J+1",
+                a.location_child,
+                b.location_child,
+                F3,
+                a.span,
+                b.span,
+            );
+            c.v3(
+                &card,
+                "axes in JNT",
+                a.axes_parent.angles_deg,
+                b.axes_parent.angles_deg,
+                F2,
+                a.span,
+                b.span,
+            );
+            c.v3(
+                &card,
+                "axes in J+1",
+                a.axes_child.angles_deg,
+                b.axes_child.angles_deg,
+                F2,
+                a.span,
+                b.span,
+            );
             if let (Some(x), Some(y)) = (a.axes_parent.ids, b.axes_parent.ids) {
                 for (u, w) in x.iter().zip(&y) {
                     c.int(&card, "rotation order", *u, *w, a.span, b.span);
@@ -331,30 +464,111 @@ fn bcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             }
             if c.decks {
                 c.int(&card, "IEULER", a.ieuler, b.ieuler, a.span, b.span);
-                c.num(&card, "unlock limit 1", a.unlock[0], b.unlock[0], F3, a.span, b.span);
-                c.num(&card, "unlock limit 2", a.unlock[1], b.unlock[1], F3, a.span, b.span);
-                c.v3(&card, "third axis set", a.euler_axes_deg, b.euler_axes_deg, F2, a.span, b.span);
+                c.num(
+                    &card,
+                    "unlock limit 1",
+                    a.unlock[0],
+                    b.unlock[0],
+                    F3,
+                    a.span,
+                    b.span,
+                );
+                c.num(
+                    &card,
+                    "unlock limit 2",
+                    a.unlock[1],
+                    b.unlock[1],
+                    F3,
+                    a.span,
+                    b.span,
+                );
+                c.v3(
+                    &card,
+                    "third axis set",
+                    a.euler_axes_deg,
+                    b.euler_axes_deg,
+                    F2,
+                    a.span,
+                    b.span,
+                );
             }
         }
     }
     for (a, b) in d.joint_springs.iter().zip(&e.joint_springs) {
         let card = format!("B.4 joint {} {}", a.joint, a.symbol.trim());
-        for (w, x, y) in [("flexural", &a.flexural, &b.flexural), ("torsional", &a.torsional, &b.torsional)] {
-            c.v3(&card, &format!("{w} coefficients"), x.coefficients, y.coefficients, F3, a.span, b.span);
-            c.num(&card, &format!("{w} energy dissipation"), x.energy_dissipation, y.energy_dissipation, F3, a.span, b.span);
-            c.num(&card, &format!("{w} stop"), x.stop_deg, y.stop_deg, F3, a.span, b.span);
+        for (w, x, y) in [
+            ("flexural", &a.flexural, &b.flexural),
+            ("torsional", &a.torsional, &b.torsional),
+        ] {
+            c.v3(
+                &card,
+                &format!("{w} coefficients"),
+                x.coefficients,
+                y.coefficients,
+                F3,
+                a.span,
+                b.span,
+            );
+            c.num(
+                &card,
+                &format!("{w} energy dissipation"),
+                x.energy_dissipation,
+                y.energy_dissipation,
+                F3,
+                a.span,
+                b.span,
+            );
+            c.num(
+                &card,
+                &format!("{w} stop"),
+                x.stop_deg,
+                y.stop_deg,
+                F3,
+                a.span,
+                b.span,
+            );
         }
     }
     for (a, b) in d.joint_viscous.iter().zip(&e.joint_viscous) {
         let card = format!("B.5 joint {} {}", a.joint, a.symbol.trim());
         for (f, x, y, t) in [
             ("viscous coefficient", a.viscous, b.viscous, F3),
-            ("Coulomb friction", a.coulomb_friction, b.coulomb_friction, F2),
-            ("full-friction velocity", a.full_friction_velocity, b.full_friction_velocity, F2),
-            ("max locked torque", a.max_locked_torque, b.max_locked_torque, F2),
-            ("min unlocked torque", a.min_unlocked_torque, b.min_unlocked_torque, F2),
-            ("min unlocked velocity", a.min_unlocked_velocity, b.min_unlocked_velocity, F2),
-            ("impulse restitution", a.impulse_restitution, b.impulse_restitution, F3),
+            (
+                "Coulomb friction",
+                a.coulomb_friction,
+                b.coulomb_friction,
+                F2,
+            ),
+            (
+                "full-friction velocity",
+                a.full_friction_velocity,
+                b.full_friction_velocity,
+                F2,
+            ),
+            (
+                "max locked torque",
+                a.max_locked_torque,
+                b.max_locked_torque,
+                F2,
+            ),
+            (
+                "min unlocked torque",
+                a.min_unlocked_torque,
+                b.min_unlocked_torque,
+                F2,
+            ),
+            (
+                "min unlocked velocity",
+                a.min_unlocked_velocity,
+                b.min_unlocked_velocity,
+                F2,
+            ),
+            (
+                "impulse restitution",
+                a.impulse_restitution,
+                b.impulse_restitution,
+                F3,
+            ),
         ] {
             c.num(&card, f, x, y, t, a.span, b.span);
         }
@@ -362,13 +576,27 @@ fn bcards(c: &mut Cmp, d: &Cards, e: &Cards) {
     for (a, b) in d.convergence_inputs.iter().zip(&e.convergence_inputs) {
         let card = format!("B.6 segment {} {}", a.segment, a.symbol.trim());
         for (k, (x, y)) in a.values.iter().zip(&b.values).enumerate() {
-            c.v3(&card, &format!("test {}", k + 1), *x, *y, F3, a.span, b.span);
+            c.v3(
+                &card,
+                &format!("test {}", k + 1),
+                *x,
+                *y,
+                F3,
+                a.span,
+                b.span,
+            );
         }
     }
 }
 
 fn ccards(c: &mut Cmp, d: &Cards, e: &Cards) {
-    if !c.count("C vehicle groups", d.vehicles.len(), e.vehicles.len(), Span::default(), Span::default()) {
+    if !c.count(
+        "C vehicle groups",
+        d.vehicles.len(),
+        e.vehicles.len(),
+        Span::default(),
+        Span::default(),
+    ) {
         return;
     }
     for (k, (a, b)) in d.vehicles.iter().zip(&e.vehicles).enumerate() {
@@ -377,7 +605,13 @@ fn ccards(c: &mut Cmp, d: &Cards, e: &Cards) {
         let (p, q) = (&a.params, &b.params);
         let (ds, es) = (p.span, q.span);
         let spline = p.natab < 0;
-        for (f, x, y) in [("yaw", p.yaw, q.yaw), ("pitch", p.pitch, q.pitch), ("roll", p.roll, q.roll), ("VIPS", p.vips, q.vips), ("VTIME", p.vtime, q.vtime)] {
+        for (f, x, y) in [
+            ("yaw", p.yaw, q.yaw),
+            ("pitch", p.pitch, q.pitch),
+            ("roll", p.roll, q.roll),
+            ("VIPS", p.vips, q.vips),
+            ("VTIME", p.vtime, q.vtime),
+        ] {
             c.num(&card, f, x, y, F3, ds, es);
         }
         c.v3(&card, "X0", p.x0, q.x0, F3, ds, es);
@@ -390,9 +624,23 @@ fn ccards(c: &mut Cmp, d: &Cards, e: &Cards) {
         if p.natab > 0 {
             let n = p.natab as usize;
             let echoed: Vec<_> = b.pulse.iter().take(n).collect();
-            if c.count(&format!("{card} C.3 values"), a.pulse.len(), echoed.len(), ds, es) {
+            if c.count(
+                &format!("{card} C.3 values"),
+                a.pulse.len(),
+                echoed.len(),
+                ds,
+                es,
+            ) {
                 for (k, (x, y)) in a.pulse.iter().zip(echoed).enumerate() {
-                    c.num(&card, &format!("C.3 value {}", k + 1), x.acc_g, y.acc_g, F2, x.span, y.span);
+                    c.num(
+                        &card,
+                        &format!("C.3 value {}", k + 1),
+                        x.acc_g,
+                        y.acc_g,
+                        F2,
+                        x.span,
+                        y.span,
+                    );
                 }
             }
         }
@@ -404,22 +652,88 @@ fn ccards(c: &mut Cmp, d: &Cards, e: &Cards) {
                     c.int(&card, "LFIT", x.lfit, y.lfit, ds, es);
                     c.int(&card, "NPTS", x.npts, y.npts, ds, es);
                     if x.ltype >= 2 {
-                        c.v3(&card, "initial position", x.initial_position, y.initial_position, F3, ds, es);
-                        c.v3(&card, "initial angles", x.initial_angles_deg, y.initial_angles_deg, F3, ds, es);
+                        c.v3(
+                            &card,
+                            "initial position",
+                            x.initial_position,
+                            y.initial_position,
+                            F3,
+                            ds,
+                            es,
+                        );
+                        c.v3(
+                            &card,
+                            "initial angles",
+                            x.initial_angles_deg,
+                            y.initial_angles_deg,
+                            F3,
+                            ds,
+                            es,
+                        );
                     }
                     if x.ltype >= 3 {
-                        c.v3(&card, "initial velocity", x.initial_velocity, y.initial_velocity, F2, ds, es);
-                        c.v3(&card, "initial angular velocity", x.initial_angular_velocity_deg, y.initial_angular_velocity_deg, F2, ds, es);
+                        c.v3(
+                            &card,
+                            "initial velocity",
+                            x.initial_velocity,
+                            y.initial_velocity,
+                            F2,
+                            ds,
+                            es,
+                        );
+                        c.v3(
+                            &card,
+                            "initial angular velocity",
+                            x.initial_angular_velocity_deg,
+                            y.initial_angular_velocity_deg,
+                            F2,
+                            ds,
+                            es,
+                        );
                     }
-                    if c.count(&format!("{card} data points"), x.points.len(), y.points.len(), ds, es) {
+                    if c.count(
+                        &format!("{card} data points"),
+                        x.points.len(),
+                        y.points.len(),
+                        ds,
+                        es,
+                    ) {
                         for (k, (u, w)) in x.points.iter().zip(&y.points).enumerate() {
-                            c.num(&card, &format!("point {} time", k + 1), u.time, w.time, F5, u.span, w.span);
-                            c.v3(&card, &format!("point {} linear", k + 1), u.linear_decel_g, w.linear_decel_g, F3, u.span, w.span);
-                            c.v3(&card, &format!("point {} angular", k + 1), u.angular_acc_deg, w.angular_acc_deg, F3, u.span, w.span);
+                            c.num(
+                                &card,
+                                &format!("point {} time", k + 1),
+                                u.time,
+                                w.time,
+                                F5,
+                                u.span,
+                                w.span,
+                            );
+                            c.v3(
+                                &card,
+                                &format!("point {} linear", k + 1),
+                                u.linear_decel_g,
+                                w.linear_decel_g,
+                                F3,
+                                u.span,
+                                w.span,
+                            );
+                            c.v3(
+                                &card,
+                                &format!("point {} angular", k + 1),
+                                u.angular_acc_deg,
+                                w.angular_acc_deg,
+                                F3,
+                                u.span,
+                                w.span,
+                            );
                         }
                     }
                 }
-                (Some(_), None) => c.skip(&card, "C.2.b/C.4", "the echo prints no spline block for this vehicle"),
+                (Some(_), None) => c.skip(
+                    &card,
+                    "C.2.b/C.4",
+                    "the echo prints no spline block for this vehicle",
+                ),
                 _ => {}
             }
         }
@@ -428,32 +742,62 @@ fn ccards(c: &mut Cmp, d: &Cards, e: &Cards) {
 
 fn dcards(c: &mut Cmp, d: &Cards, e: &Cards) {
     if let (Some(a), Some(b)) = (&d.contact_counts, &e.contact_counts) {
-        let v = |x: &atb_model::d::ContactCounts| [x.npl, x.nblt, x.nbag, x.nelp, x.nq, x.nsd, x.nhrnss, x.nwindf, x.njntfold, x.nforce, x.nwater, x.nextcd];
-        let names = ["NPL", "NBLT", "NBAG", "NELP", "NQ", "NSD", "NHRNSS", "NWINDF", "NJNTFOLD", "NFORCE", "NWATER", "NEXTCD"];
+        let v = |x: &atb_model::d::ContactCounts| {
+            [
+                x.npl, x.nblt, x.nbag, x.nelp, x.nq, x.nsd, x.nhrnss, x.nwindf, x.njntfold,
+                x.nforce, x.nwater, x.nextcd,
+            ]
+        };
+        let names = [
+            "NPL", "NBLT", "NBAG", "NELP", "NQ", "NSD", "NHRNSS", "NWINDF", "NJNTFOLD", "NFORCE",
+            "NWATER", "NEXTCD",
+        ];
         for ((name, x), y) in names.iter().zip(v(a)).zip(v(b)) {
             c.int("D.1", name, x, y, a.span, b.span);
         }
     }
     {
-        let name = |p: &atb_model::Plane| (format!("D.2 plane {} {}", p.number, p.name.trim()), p.span);
+        let name =
+            |p: &atb_model::Plane| (format!("D.2 plane {} {}", p.number, p.name.trim()), p.span);
         for (a, b) in c.pairs(&d.planes, &e.planes, |p| p.number, name) {
             let card = format!("D.2 plane {}", a.number);
             c.int(&card, "number", a.number, b.number, a.span, b.span);
             c.text(&card, "title", &a.name, &b.name, a.span, b.span);
-            let points = a.points.iter().zip(&b.points).zip(a.point_spans.iter().zip(&b.point_spans));
+            let points = a
+                .points
+                .iter()
+                .zip(&b.points)
+                .zip(a.point_spans.iter().zip(&b.point_spans));
             for (k, ((x, y), (sx, sy))) in points.enumerate() {
                 c.v3(&card, &format!("P{}", k + 1), *x, *y, F4, *sx, *sy);
             }
         }
     }
     {
-        let name = |x: &atb_model::d::AdditionalEllipsoid| (format!("D.5 ellipsoid {}", x.number), x.span);
+        let name =
+            |x: &atb_model::d::AdditionalEllipsoid| (format!("D.5 ellipsoid {}", x.number), x.span);
         for (a, b) in c.pairs(&d.ellipsoids, &e.ellipsoids, |x| x.number, name) {
             let card = format!("D.5 ellipsoid {}", a.number);
             c.int(&card, "number", a.number, b.number, a.span, b.span);
-            c.v3(&card, "semi-axes", a.semiaxes, b.semiaxes, F3, a.span, b.span);
+            c.v3(
+                &card,
+                "semi-axes",
+                a.semiaxes,
+                b.semiaxes,
+                F3,
+                a.span,
+                b.span,
+            );
             c.v3(&card, "offset", a.offset, b.offset, F3, a.span, b.span);
-            c.v3(&card, "rotation", a.rotation_deg, b.rotation_deg, F3, a.span, b.span);
+            c.v3(
+                &card,
+                "rotation",
+                a.rotation_deg,
+                b.rotation_deg,
+                F3,
+                a.span,
+                b.span,
+            );
             c.v3(&card, "powers", a.powers, b.powers, 0.5, a.span, b.span);
         }
     }
@@ -464,13 +808,35 @@ fn dcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             }
         }
     }
-    if c.count("D.8 spring-dampers", d.spring_dampers.len(), e.spring_dampers.len(), Span::default(), Span::default()) {
+    if c.count(
+        "D.8 spring-dampers",
+        d.spring_dampers.len(),
+        e.spring_dampers.len(),
+        Span::default(),
+        Span::default(),
+    ) {
         for (a, b) in d.spring_dampers.iter().zip(&e.spring_dampers) {
             let card = format!("D.8 spring-damper {}", b.number);
             c.int(&card, "segment M", a.segment_m, b.segment_m, a.span, b.span);
             c.int(&card, "segment N", a.segment_n, b.segment_n, a.span, b.span);
-            c.v3(&card, "point in M", a.point_m, b.point_m, F2, a.span, b.span);
-            c.v3(&card, "point in N", a.point_n, b.point_n, F2, a.span, b.span);
+            c.v3(
+                &card,
+                "point in M",
+                a.point_m,
+                b.point_m,
+                F2,
+                a.span,
+                b.span,
+            );
+            c.v3(
+                &card,
+                "point in N",
+                a.point_n,
+                b.point_n,
+                F2,
+                a.span,
+                b.span,
+            );
             c.num(&card, "D0", a.d0, b.d0, F2, a.span, b.span);
             c.num(&card, "A1", a.spring[0], b.spring[0], F3, a.span, b.span);
             c.num(&card, "A2", a.spring[1], b.spring[1], F3, a.span, b.span);
@@ -479,7 +845,11 @@ fn dcards(c: &mut Cmp, d: &Cards, e: &Cards) {
         }
     }
     if e.applied_forces.is_empty() && !d.applied_forces.is_empty() {
-        c.skip("D.9", "applied forces", "the echo's applied-force table was not read field by field");
+        c.skip(
+            "D.9",
+            "applied forces",
+            "the echo's applied-force table was not read field by field",
+        );
     } else {
         for (a, b) in d.applied_forces.iter().zip(&e.applied_forces) {
             c.int("D.9", "segment", a.segment, b.segment, a.span, b.span);
@@ -504,30 +874,86 @@ fn ecards(c: &mut Cmp, d: &Cards, e: &Cards) {
             c.num(&card, &format!("D{k}"), *x, *y, F4, a.d_span, b.d_span);
         }
         let (pa, pb) = (function_parts(a), function_parts(b));
-        if !c.count(&format!("{card} parts"), pa.len(), pb.len(), a.d_span, b.d_span) {
+        if !c.count(
+            &format!("{card} parts"),
+            pa.len(),
+            pb.len(),
+            a.d_span,
+            b.d_span,
+        ) {
             continue;
         }
         for (k, (x, y)) in pa.iter().zip(pb).enumerate() {
             match (x, y) {
-                (FunctionPart::Constant { value: u, span: su }, FunctionPart::Constant { value: w, span: sw }) => {
-                    c.num(&card, "constant", *u, *w, F6, *su, *sw)
-                }
-                (FunctionPart::Polynomial { coefficients: u, span: su }, FunctionPart::Polynomial { coefficients: w, span: sw }) => {
+                (
+                    FunctionPart::Constant { value: u, span: su },
+                    FunctionPart::Constant { value: w, span: sw },
+                ) => c.num(&card, "constant", *u, *w, F6, *su, *sw),
+                (
+                    FunctionPart::Polynomial {
+                        coefficients: u,
+                        span: su,
+                    },
+                    FunctionPart::Polynomial {
+                        coefficients: w,
+                        span: sw,
+                    },
+                ) => {
                     for (j, (x, y)) in u.iter().zip(w).enumerate() {
                         c.num(&card, &format!("part {} A{j}", k + 1), *x, *y, F6, *su, *sw);
                     }
                 }
-                (FunctionPart::Table { points: u, spans: su, span: s0 }, FunctionPart::Table { points: w, spans: sw, span: t0 }) => {
-                    if c.count(&format!("{card} part {} points", k + 1), u.len(), w.len(), *s0, *t0) {
+                (
+                    FunctionPart::Table {
+                        points: u,
+                        spans: su,
+                        span: s0,
+                    },
+                    FunctionPart::Table {
+                        points: w,
+                        spans: sw,
+                        span: t0,
+                    },
+                ) => {
+                    if c.count(
+                        &format!("{card} part {} points", k + 1),
+                        u.len(),
+                        w.len(),
+                        *s0,
+                        *t0,
+                    ) {
                         for (j, (p, q)) in u.iter().zip(w).enumerate() {
                             let ds = su.get(j).copied().unwrap_or(*s0);
                             let es = sw.get(j).copied().unwrap_or(*t0);
-                            c.num(&card, &format!("part {} D({})", k + 1, j + 1), p[0], q[0], F6, ds, es);
-                            c.num(&card, &format!("part {} F({})", k + 1, j + 1), p[1], q[1], F4, ds, es);
+                            c.num(
+                                &card,
+                                &format!("part {} D({})", k + 1, j + 1),
+                                p[0],
+                                q[0],
+                                F6,
+                                ds,
+                                es,
+                            );
+                            c.num(
+                                &card,
+                                &format!("part {} F({})", k + 1, j + 1),
+                                p[1],
+                                q[1],
+                                F4,
+                                ds,
+                                es,
+                            );
                         }
                     }
                 }
-                _ => c.int(&card, &format!("part {} kind", k + 1), 0, 1, a.d_span, b.d_span),
+                _ => c.int(
+                    &card,
+                    &format!("part {} kind", k + 1),
+                    0,
+                    1,
+                    a.d_span,
+                    b.d_span,
+                ),
             }
         }
     }
@@ -536,40 +962,129 @@ fn ecards(c: &mut Cmp, d: &Cards, e: &Cards) {
 fn fcards(c: &mut Cmp, d: &Cards, e: &Cards) {
     {
         let key = |p: &atb_model::PlaneContact| (p.plane, p.contact_segment, p.ellipsoid.abs());
-        let name = |p: &atb_model::PlaneContact| (format!("F.1.b plane {} vs segment {} (ellipsoid {})", p.plane, p.contact_segment, p.ellipsoid), p.span);
+        let name = |p: &atb_model::PlaneContact| {
+            (
+                format!(
+                    "F.1.b plane {} vs segment {} (ellipsoid {})",
+                    p.plane, p.contact_segment, p.ellipsoid
+                ),
+                p.span,
+            )
+        };
         for (a, b) in c.pairs(&d.plane_contacts, &e.plane_contacts, key, name) {
             let card = format!("F.1.b plane {} vs segment {}", a.plane, a.contact_segment);
             c.int(&card, "plane", a.plane, b.plane, a.span, b.span);
-            c.int(&card, "plane's segment", a.attached_segment, b.attached_segment, a.span, b.span);
-            c.int(&card, "contacting segment", a.contact_segment, b.contact_segment, a.span, b.span);
+            c.int(
+                &card,
+                "plane's segment",
+                a.attached_segment,
+                b.attached_segment,
+                a.span,
+                b.span,
+            );
+            c.int(
+                &card,
+                "contacting segment",
+                a.contact_segment,
+                b.contact_segment,
+                a.span,
+                b.span,
+            );
             c.int(&card, "ellipsoid", a.ellipsoid, b.ellipsoid, a.span, b.span);
             for (j, (x, y)) in a.functions.iter().zip(&b.functions).enumerate() {
-                c.int(&card, &format!("function slot {}", j + 1), *x, *y, a.span, b.span);
+                c.int(
+                    &card,
+                    &format!("function slot {}", j + 1),
+                    *x,
+                    *y,
+                    a.span,
+                    b.span,
+                );
             }
             c.int(&card, "NX", a.option, b.option, a.span, b.span);
             // Any NOUT other than 1 means no time history.
-            c.int(&card, "NOUT", i64::from(a.output == 1), i64::from(b.output == 1), a.span, b.span);
+            c.int(
+                &card,
+                "NOUT",
+                i64::from(a.output == 1),
+                i64::from(b.output == 1),
+                a.span,
+                b.span,
+            );
         }
     }
     {
-        let key = |p: &atb_model::SegmentContact| (p.segment, p.contact_segment, p.ellipsoid.abs(), p.other_ellipsoid.abs());
-        let name = |p: &atb_model::SegmentContact| (format!("F.3.b segment {} vs segment {}", p.segment, p.contact_segment), p.span);
+        let key = |p: &atb_model::SegmentContact| {
+            (
+                p.segment,
+                p.contact_segment,
+                p.ellipsoid.abs(),
+                p.other_ellipsoid.abs(),
+            )
+        };
+        let name = |p: &atb_model::SegmentContact| {
+            (
+                format!(
+                    "F.3.b segment {} vs segment {}",
+                    p.segment, p.contact_segment
+                ),
+                p.span,
+            )
+        };
         for (a, b) in c.pairs(&d.segment_contacts, &e.segment_contacts, key, name) {
-            let card = format!("F.3.b segment {} vs segment {}", a.segment, a.contact_segment);
+            let card = format!(
+                "F.3.b segment {} vs segment {}",
+                a.segment, a.contact_segment
+            );
             c.int(&card, "segment", a.segment, b.segment, a.span, b.span);
             c.int(&card, "ellipsoid", a.ellipsoid, b.ellipsoid, a.span, b.span);
-            c.int(&card, "other segment", a.contact_segment, b.contact_segment, a.span, b.span);
-            c.int(&card, "other ellipsoid", a.other_ellipsoid, b.other_ellipsoid, a.span, b.span);
+            c.int(
+                &card,
+                "other segment",
+                a.contact_segment,
+                b.contact_segment,
+                a.span,
+                b.span,
+            );
+            c.int(
+                &card,
+                "other ellipsoid",
+                a.other_ellipsoid,
+                b.other_ellipsoid,
+                a.span,
+                b.span,
+            );
             for (j, (x, y)) in a.functions.iter().zip(&b.functions).enumerate() {
-                c.int(&card, &format!("function slot {}", j + 1), *x, *y, a.span, b.span);
+                c.int(
+                    &card,
+                    &format!("function slot {}", j + 1),
+                    *x,
+                    *y,
+                    a.span,
+                    b.span,
+                );
             }
-            c.int(&card, "NOUT", i64::from(a.output == 1), i64::from(b.output == 1), a.span, b.span);
+            c.int(
+                &card,
+                "NOUT",
+                i64::from(a.output == 1),
+                i64::from(b.output == 1),
+                a.span,
+                b.span,
+            );
         }
     }
     if !d.f4_counts.is_empty() && e.f4_counts.is_empty() {
         if c.decks {
             for (k, (x, y)) in d.f4_counts.iter().zip(&e.f4_counts).enumerate() {
-                c.int("F.4.a", &format!("count for joint {}", k + 1), *x, *y, Span::default(), Span::default());
+                c.int(
+                    "F.4.a",
+                    &format!("count for joint {}", k + 1),
+                    *x,
+                    *y,
+                    Span::default(),
+                    Span::default(),
+                );
             }
         } else {
             c.skip("F.4.a", "counts", "the echo does not print the F.4 cards");
@@ -580,22 +1095,70 @@ fn fcards(c: &mut Cmp, d: &Cards, e: &Cards) {
         for (x, y) in a.belts.iter().zip(&b.belts) {
             let card = format!("F.8 harness {} belt {}", x.harness, x.belt);
             for (j, (u, w)) in x.functions.iter().zip(&y.functions).enumerate() {
-                c.int(&card, &format!("function {}", j + 1), *u, *w, x.span, y.span);
+                c.int(
+                    &card,
+                    &format!("function {}", j + 1),
+                    *u,
+                    *w,
+                    x.span,
+                    y.span,
+                );
             }
-            c.num(&card, "reference slack", x.reference_slack, y.reference_slack, F3, x.span, y.span);
-            if c.count(&format!("{card} points"), x.points.len(), y.points.len(), x.span, y.span) {
+            c.num(
+                &card,
+                "reference slack",
+                x.reference_slack,
+                y.reference_slack,
+                F3,
+                x.span,
+                y.span,
+            );
+            if c.count(
+                &format!("{card} points"),
+                x.points.len(),
+                y.points.len(),
+                x.span,
+                y.span,
+            ) {
                 for (k, (u, w)) in x.points.iter().zip(&y.points).enumerate() {
                     // K KS KE (NT computed by ATB) NPD NDR, functions.
                     for j in [1usize, 2, 4, 5, 6, 7, 8, 9, 10] {
-                        c.int(&card, &format!("point {} field {j}", k + 1), u.get(j).copied().unwrap_or(0), w.get(j).copied().unwrap_or(0), x.span, y.span);
+                        c.int(
+                            &card,
+                            &format!("point {} field {j}", k + 1),
+                            u.get(j).copied().unwrap_or(0),
+                            w.get(j).copied().unwrap_or(0),
+                            x.span,
+                            y.span,
+                        );
                     }
                 }
                 for (k, (u, w)) in x.references.iter().zip(&y.references).enumerate() {
                     let g = |v: &Vec<f64>, j: usize| v.get(j).copied().unwrap_or(0.0);
-                    c.v3(&card, &format!("point {} base reference", k + 1), [g(u, 1), g(u, 2), g(u, 3)], [g(w, 1), g(w, 2), g(w, 3)], F3, x.span, y.span);
-                    c.v3(&card, &format!("point {} preferred direction", k + 1), [g(u, 10), g(u, 11), g(u, 12)], [g(w, 10), g(w, 11), g(w, 12)], F3, x.span, y.span);
+                    c.v3(
+                        &card,
+                        &format!("point {} base reference", k + 1),
+                        [g(u, 1), g(u, 2), g(u, 3)],
+                        [g(w, 1), g(w, 2), g(w, 3)],
+                        F3,
+                        x.span,
+                        y.span,
+                    );
+                    c.v3(
+                        &card,
+                        &format!("point {} preferred direction", k + 1),
+                        [g(u, 10), g(u, 11), g(u, 12)],
+                        [g(w, 10), g(w, 11), g(w, 12)],
+                        F3,
+                        x.span,
+                        y.span,
+                    );
                 }
-                c.skip(&card, "offsets", "the echo prints the offset ATB computes, not the card's");
+                c.skip(
+                    &card,
+                    "offsets",
+                    "the echo prints the offset ATB computes, not the card's",
+                );
             }
         }
     }
@@ -626,11 +1189,19 @@ fn gcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             c.int(&card, "row in the echo", 1, 0, p.span, es);
             continue;
         };
-        c.v3(&card, "position", p.position, q.position, F5, p.span, q.span);
+        c.v3(
+            &card, "position", p.position, q.position, F5, p.span, q.span,
+        );
         if own_velocity(a.i3, p.iref2) && !vehicle_body.contains(&p.segment) {
-            c.v3(&card, "velocity", p.velocity, q.velocity, F5, p.span, q.span);
+            c.v3(
+                &card, "velocity", p.velocity, q.velocity, F5, p.span, q.span,
+            );
         } else {
-            c.skip(&card, "velocity", "set by ATB from a vehicle under G.1 I3 (the card's value is ignored)");
+            c.skip(
+                &card,
+                "velocity",
+                "set by ATB from a vehicle under G.1 I3 (the card's value is ignored)",
+            );
         }
         c.int(&card, "IREF2", p.iref2, q.iref2, p.span, q.span);
         c.int(&card, "IREF4", p.iref4, q.iref4, p.span, q.span);
@@ -642,9 +1213,21 @@ fn gcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             continue;
         };
         if !r.projection.is_empty() || vehicle_body.contains(&r.segment) {
-            c.skip(&card, "angles", "computed by ATB (G.3.b, or a vehicle's C cards)");
+            c.skip(
+                &card,
+                "angles",
+                "computed by ATB (G.3.b, or a vehicle's C cards)",
+            );
         } else {
-            c.v3(&card, "yaw pitch roll", r.angles_deg, q.angles_deg, F5, r.span, q.span);
+            c.v3(
+                &card,
+                "yaw pitch roll",
+                r.angles_deg,
+                q.angles_deg,
+                F5,
+                r.span,
+                q.span,
+            );
         }
         // The body's velocity rule applies to its reference segment's IREF2.
         let body_ref = a
@@ -655,9 +1238,21 @@ fn gcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             .map(|p| p.iref2)
             .unwrap_or(0);
         if own_velocity(a.i3, body_ref) {
-            c.v3(&card, "angular velocity", r.angular_velocity_deg, q.angular_velocity_deg, F5, r.span, q.span);
+            c.v3(
+                &card,
+                "angular velocity",
+                r.angular_velocity_deg,
+                q.angular_velocity_deg,
+                F5,
+                r.span,
+                q.span,
+            );
         } else {
-            c.skip(&card, "angular velocity", "set by ATB from a vehicle under G.1 I3");
+            c.skip(
+                &card,
+                "angular velocity",
+                "set by ATB from a vehicle under G.1 I3",
+            );
         }
         // Blank IYPR(1:3) becomes 1 2 3, IYPR(4) = 0 the ground.
         let rule = |iypr: &[i64]| {
@@ -672,9 +1267,23 @@ fn gcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             order.push(reference);
             order
         };
-        let (x, y) = (rule(&r.iypr), if c.decks { rule(&q.iypr) } else { q.iypr.clone() });
+        let (x, y) = (
+            rule(&r.iypr),
+            if c.decks {
+                rule(&q.iypr)
+            } else {
+                q.iypr.clone()
+            },
+        );
         for k in 0..4 {
-            c.int(&card, &format!("IYPR({})", k + 1), x.get(k).copied().unwrap_or(0), y.get(k).copied().unwrap_or(0), r.span, q.span);
+            c.int(
+                &card,
+                &format!("IYPR({})", k + 1),
+                x.get(k).copied().unwrap_or(0),
+                y.get(k).copied().unwrap_or(0),
+                r.span,
+                q.span,
+            );
         }
     }
 }
@@ -682,7 +1291,11 @@ fn gcards(c: &mut Cmp, d: &Cards, e: &Cards) {
 fn hcards(c: &mut Cmp, d: &Cards, e: &Cards) {
     for a in &d.time_history_requests {
         let card = a.card.clone();
-        let echo: Vec<_> = e.time_history_requests.iter().filter(|r| r.card == a.card).collect();
+        let echo: Vec<_> = e
+            .time_history_requests
+            .iter()
+            .filter(|r| r.card == a.card)
+            .collect();
         let Some(b) = echo.first() else {
             if a.count > 0 {
                 c.int(&card, "requests", a.count, 0, a.span, Span::default());
@@ -697,20 +1310,46 @@ fn hcards(c: &mut Cmp, d: &Cards, e: &Cards) {
         }
         if a.references.len() == b.references.len() {
             for (k, (x, y)) in a.references.iter().zip(&b.references).enumerate() {
-                c.int(&card, &format!("reference {}", k + 1), *x, *y, a.span, b.span);
+                c.int(
+                    &card,
+                    &format!("reference {}", k + 1),
+                    *x,
+                    *y,
+                    a.span,
+                    b.span,
+                );
             }
         }
         if c.decks && a.flags.len() == b.flags.len() {
             for (k, (x, y)) in a.flags.iter().zip(&b.flags).enumerate() {
-                c.int(&card, &format!("item {} NODPR", k + 1), *x, *y, a.span, b.span);
+                c.int(
+                    &card,
+                    &format!("item {} NODPR", k + 1),
+                    *x,
+                    *y,
+                    a.span,
+                    b.span,
+                );
             }
         }
         if c.decks && a.points.len() == b.points.len() {
             for (k, (x, y)) in a.points.iter().zip(&b.points).enumerate() {
-                c.v3(&card, &format!("item {} point", k + 1), *x, *y, F3, a.span, b.span);
+                c.v3(
+                    &card,
+                    &format!("item {} point", k + 1),
+                    *x,
+                    *y,
+                    F3,
+                    a.span,
+                    b.span,
+                );
             }
         } else if !a.points.is_empty() {
-            c.skip(&card, "points", "the echo's summary does not print the points");
+            c.skip(
+                &card,
+                "points",
+                "the echo's summary does not print the points",
+            );
         }
     }
 }

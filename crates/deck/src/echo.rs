@@ -60,7 +60,13 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
         })
     };
     if let Some(s) = &c.subject {
-        note("B.1", "NFBOD", "0".into(), "not printed by the echo", s.span);
+        note(
+            "B.1",
+            "NFBOD",
+            "0".into(),
+            "not printed by the echo",
+            s.span,
+        );
     }
     for g in &mut c.segments {
         for np in &g.not_printed {
@@ -83,7 +89,13 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
         }
         g.lpmi = i64::from(g.principal_axes_deg.iter().any(|a| *a != 0.0));
     }
-    note("B.2", "LPMI", "1 where the principal axes are non-zero, else 0".into(), "the echo prints the axes, not LPMI", Span::default());
+    note(
+        "B.2",
+        "LPMI",
+        "1 where the principal axes are non-zero, else 0".into(),
+        "the echo prints the axes, not LPMI",
+        Span::default(),
+    );
     for j in &mut c.joints {
         if let Some(s) = echo.slip_joints.iter().find(|s| s.joint == j.index) {
             j.unlock = [
@@ -98,10 +110,26 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
     if c.joint_springs.len() < c.joints.len() {
         let from = c.joint_springs.len();
         for j in c.joints.iter().skip(from) {
-            let zero = atb_model::b::SpringCoefficients { coefficients: [0.0; 3], energy_dissipation: 0.0, stop_deg: 0.0 };
-            c.joint_springs.push(atb_model::b::JointSpring { joint: j.index, symbol: j.symbol.clone(), flexural: zero.clone(), torsional: zero, span: Span::default() });
+            let zero = atb_model::b::SpringCoefficients {
+                coefficients: [0.0; 3],
+                energy_dissipation: 0.0,
+                stop_deg: 0.0,
+            };
+            c.joint_springs.push(atb_model::b::JointSpring {
+                joint: j.index,
+                symbol: j.symbol.clone(),
+                flexural: zero.clone(),
+                torsional: zero,
+                span: Span::default(),
+            });
         }
-        note("B.4", "joint springs", format!("0 for joints {}–{}", from + 1, c.joints.len()), "the echo prints no B.4 table for them: take them from the original deck", span);
+        note(
+            "B.4",
+            "joint springs",
+            format!("0 for joints {}–{}", from + 1, c.joints.len()),
+            "the echo prints no B.4 table for them: take them from the original deck",
+            span,
+        );
     }
     if c.joint_viscous.len() < c.joints.len() {
         let from = c.joint_viscous.len();
@@ -119,17 +147,46 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
                 span: Span::default(),
             });
         }
-        note("B.5", "joint viscous and friction values", format!("0 for joints {}–{}", from + 1, c.joints.len()), "the echo prints no B.5 table for them: take them from the original deck", span);
+        note(
+            "B.5",
+            "joint viscous and friction values",
+            format!("0 for joints {}–{}", from + 1, c.joints.len()),
+            "the echo prints no B.5 table for them: take them from the original deck",
+            span,
+        );
     }
     if c.convergence_inputs.len() < c.segments.len() {
         let from = c.convergence_inputs.len();
         for g in c.segments.iter().skip(from) {
-            c.convergence_inputs.push(atb_model::b::ConvergenceInput { segment: g.index, symbol: g.symbol.clone(), values: [[0.0; 3]; 4], span: Span::default() });
+            c.convergence_inputs.push(atb_model::b::ConvergenceInput {
+                segment: g.index,
+                symbol: g.symbol.clone(),
+                values: [[0.0; 3]; 4],
+                span: Span::default(),
+            });
         }
-        note("B.6", "integration convergence tests", format!("0 for segments {}–{}", from + 1, c.segments.len()), "the echo prints no B.6 table for them: take them from the original deck", span);
+        note(
+            "B.6",
+            "integration convergence tests",
+            format!("0 for segments {}–{}", from + 1, c.segments.len()),
+            "the echo prints no B.6 table for them: take them from the original deck",
+            span,
+        );
     }
-    note("B.3", "IEULER, unlock limits, third axis set", "0 (unlock limits from the slip-joint table where printed)".into(), "not printed by the echo", Span::default());
-    note("F.4.a", "counts", "0 for every joint".into(), "the echo does not print the F.4 cards", Span::default());
+    note(
+        "B.3",
+        "IEULER, unlock limits, third axis set",
+        "0 (unlock limits from the slip-joint table where printed)".into(),
+        "not printed by the echo",
+        Span::default(),
+    );
+    note(
+        "F.4.a",
+        "counts",
+        "0 for every joint".into(),
+        "the echo does not print the F.4 cards",
+        Span::default(),
+    );
     for v in &mut c.vehicles {
         let n = v.params.natab.max(0) as usize;
         if v.pulse.len() > n {
@@ -148,7 +205,11 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
                     span: l.span,
                 })
                 .collect();
-            let vmeg = v.angular_history.first().map(|a| a.velocity).unwrap_or_default();
+            let vmeg = v
+                .angular_history
+                .first()
+                .map(|a| a.velocity)
+                .unwrap_or_default();
             v.spline = Some(atb_model::c::SplineInput {
                 ltype: 0,
                 lfit: 0,
@@ -175,10 +236,18 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
         body_iref2.insert(p.segment, p.iref2);
         if !own(p.iref2) && p.velocity.iter().any(|x| *x != 0.0) {
             p.velocity = [0.0; 3];
-            note(&format!("G.2 segment {}", p.segment), "velocity", "0 0 0".into(), "the echo prints the velocity ATB set from a vehicle; the card's value is ignored", p.span);
+            note(
+                &format!("G.2 segment {}", p.segment),
+                "velocity",
+                "0 0 0".into(),
+                "the echo prints the velocity ATB set from a vehicle; the card's value is ignored",
+                p.span,
+            );
         }
     }
-    c.initial_conditions.positions.retain(|p| refs.contains(&p.segment));
+    c.initial_conditions
+        .positions
+        .retain(|p| refs.contains(&p.segment));
     for r in &mut c.initial_conditions.rotations {
         let iref2 = body_iref2
             .range(..=r.segment)
@@ -187,7 +256,13 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
             .unwrap_or(0);
         if !own(iref2) && r.angular_velocity_deg.iter().any(|x| *x != 0.0) {
             r.angular_velocity_deg = [0.0; 3];
-            note(&format!("G.3.a segment {}", r.segment), "angular velocity", "0 0 0".into(), "set by ATB from a vehicle; the card's value is ignored", r.span);
+            note(
+                &format!("G.3.a segment {}", r.segment),
+                "angular velocity",
+                "0 0 0".into(),
+                "set by ATB from a vehicle; the card's value is ignored",
+                r.span,
+            );
         }
         if r.iypr.get(..3) == Some(&[1, 2, 3]) {
             for x in r.iypr.iter_mut().take(3) {
@@ -200,7 +275,13 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
             }
         }
     }
-    note("G.3.a", "IYPR", "0 0 0 for the printed 1 2 3, 0 for the printed ground segment".into(), "ATB prints its defaults for blank fields", Span::default());
+    note(
+        "G.3.a",
+        "IYPR",
+        "0 0 0 for the printed 1 2 3, 0 for the printed ground segment".into(),
+        "ATB prints its defaults for blank fields",
+        Span::default(),
+    );
     for req in &mut c.time_history_requests {
         if !matches!(req.card.as_str(), "H.1" | "H.2" | "H.3") {
             continue;
@@ -217,9 +298,21 @@ pub fn writable(echo: &Cards, extras: &EchoExtras) -> (Cards, Vec<Defaulted>) {
         req.flags = vec![0; req.items.len()];
         let known = points.iter().filter(|p| p.0 == req.card).count();
         if known < req.items.len() {
-            note(&req.card, "points", "0 0 0".into(), "the echo's summary does not print the points and no time history names them", req.span);
+            note(
+                &req.card,
+                "points",
+                "0 0 0".into(),
+                "the echo's summary does not print the points and no time history names them",
+                req.span,
+            );
         }
-        note(&req.card, "NODPR", "0".into(), "not printed by the echo", req.span);
+        note(
+            &req.card,
+            "NODPR",
+            "0".into(),
+            "not printed by the echo",
+            req.span,
+        );
     }
     if c.functions_end.is_none() {
         c.functions_end = Some(999);
@@ -266,7 +359,9 @@ pub fn explain(diffs: &[crate::compare::Difference], defaults: &[Defaulted]) -> 
             let field = d.field.to_ascii_lowercase();
             let hit = defaults.iter().find(|x| {
                 let group = x.card.split_whitespace().next().unwrap_or("");
-                let same_card = d.card == x.card || d.card.starts_with(&format!("{} ", x.card)) || d.card.starts_with(group) && x.card == group;
+                let same_card = d.card == x.card
+                    || d.card.starts_with(&format!("{} ", x.card))
+                    || d.card.starts_with(group) && x.card == group;
                 let words: Vec<String> = x
                     .field
                     .to_ascii_lowercase()
@@ -278,7 +373,10 @@ pub fn explain(diffs: &[crate::compare::Difference], defaults: &[Defaulted]) -> 
                 same_card && words.iter().any(|w| field.contains(w.as_str()))
             });
             match hit {
-                Some(x) => Why::Default(format!("{} {}: written {} ({})", x.card, x.field, x.written, x.reason)),
+                Some(x) => Why::Default(format!(
+                    "{} {}: written {} ({})",
+                    x.card, x.field, x.written, x.reason
+                )),
                 None => Why::Unexplained,
             }
         })
@@ -299,10 +397,20 @@ pub struct Regenerated {
 
 /// Write `echo`'s cards as a deck in `format` ([`writable`], then
 /// [`crate::write`]) and read the text back to compare it with the echo.
-pub fn regenerate(echo: &Cards, extras: &EchoExtras, format: crate::DeckFormat, name: &str) -> Result<Regenerated, crate::DeckError> {
+pub fn regenerate(
+    echo: &Cards,
+    extras: &EchoExtras,
+    format: crate::DeckFormat,
+    name: &str,
+) -> Result<Regenerated, crate::DeckError> {
     let (cards, defaults) = writable(echo, extras);
     let text = crate::write(&cards, format);
     let back = crate::read(text.as_bytes(), name)?;
     let read_back = crate::compare::deck_vs_echo(&back.cards, echo);
-    Ok(Regenerated { text, cards: back.cards, defaults, read_back })
+    Ok(Regenerated {
+        text,
+        cards: back.cards,
+        defaults,
+        read_back,
+    })
 }

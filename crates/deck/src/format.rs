@@ -19,7 +19,11 @@ pub enum Kind {
 #[derive(Debug, Clone, PartialEq)]
 enum Item {
     /// A data field of `width` columns (`decimals` for F/E).
-    Data { kind: Kind, width: usize, decimals: usize },
+    Data {
+        kind: Kind,
+        width: usize,
+        decimals: usize,
+    },
     Skip(usize),
     NewRecord,
     Group(Vec<Item>, usize),
@@ -37,7 +41,12 @@ pub struct Format {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Step {
     /// A field: 0-based start column in the current record, width, kind, decimals.
-    Field { col: usize, width: usize, kind: Kind, decimals: usize },
+    Field {
+        col: usize,
+        width: usize,
+        kind: Kind,
+        decimals: usize,
+    },
     /// Start a new record (line).
     Record,
 }
@@ -91,7 +100,11 @@ fn parse_list(s: &[u8], i: &mut usize) -> Vec<Item> {
                             _ => Kind::Real,
                         };
                         for _ in 0..rep {
-                            out.push(Item::Data { kind, width: w, decimals: dec });
+                            out.push(Item::Data {
+                                kind,
+                                width: w,
+                                decimals: dec,
+                            });
                         }
                     }
                     _ => {}
@@ -167,7 +180,11 @@ fn walk(item: &Item, out: &mut Vec<Step>, col: &mut usize, taken: &mut usize, n:
         return;
     }
     match item {
-        Item::Data { kind, width, decimals } => {
+        Item::Data {
+            kind,
+            width,
+            decimals,
+        } => {
             out.push(Step::Field {
                 col: *col,
                 width: *width,
@@ -225,7 +242,11 @@ pub fn fit_real(v: f64, width: usize) -> String {
             .map(|x| (x - v).abs())
             .unwrap_or(f64::INFINITY)
     };
-    let best = if err(&exponent) < err(&fixed) { exponent } else { fixed.or(exponent) };
+    let best = if err(&exponent) < err(&fixed) {
+        exponent
+    } else {
+        fixed.or(exponent)
+    };
     match best {
         Some(s) => format!("{s:>width$}"),
         None => "*".repeat(width),
@@ -251,15 +272,42 @@ mod tests {
     fn columns_and_reversion() {
         let f = Format::parse("A4, 2X, 10F6.0, I4");
         let s = f.steps(12);
-        assert_eq!(s[0], Step::Field { col: 0, width: 4, kind: Kind::Text, decimals: 0 });
-        assert_eq!(s[1], Step::Field { col: 6, width: 6, kind: Kind::Real, decimals: 0 });
-        assert_eq!(s[11], Step::Field { col: 66, width: 4, kind: Kind::Int, decimals: 0 });
+        assert_eq!(
+            s[0],
+            Step::Field {
+                col: 0,
+                width: 4,
+                kind: Kind::Text,
+                decimals: 0
+            }
+        );
+        assert_eq!(
+            s[1],
+            Step::Field {
+                col: 6,
+                width: 6,
+                kind: Kind::Real,
+                decimals: 0
+            }
+        );
+        assert_eq!(
+            s[11],
+            Step::Field {
+                col: 66,
+                width: 4,
+                kind: Kind::Int,
+                decimals: 0
+            }
+        );
         let c3 = Format::parse("12F6.0").steps(15);
         assert_eq!(c3.iter().filter(|x| **x == Step::Record).count(), 1);
         let d2 = Format::parse("I4, 4X, A20, /, (3F12.0)").steps(11);
         assert_eq!(d2.iter().filter(|x| **x == Step::Record).count(), 3);
         assert_eq!(d2[2], Step::Record);
-        assert_eq!(Format::parse("2(F11.5, F10.2)").kinds(3), vec![Kind::Real; 3]);
+        assert_eq!(
+            Format::parse("2(F11.5, F10.2)").kinds(3),
+            vec![Kind::Real; 3]
+        );
     }
 
     #[test]

@@ -85,7 +85,12 @@ impl std::ops::Deref for Deck {
 impl Deck {
     /// `2657_4.LIN, line 8 (CARD B.2.a)`.
     pub fn cite(&self, line: u32) -> String {
-        match self.lines.iter().find(|l| l.number == line).and_then(|l| l.label.clone()) {
+        match self
+            .lines
+            .iter()
+            .find(|l| l.number == line)
+            .and_then(|l| l.label.clone())
+        {
             Some(label) => format!("{}, line {line} (card {label})", self.name),
             None => format!("{}, line {line}", self.name),
         }
@@ -104,10 +109,16 @@ pub fn detect(bytes: &[u8], name: &str) -> Result<DeckFormat, DeckError> {
         });
     }
     if bytes.is_empty() || first.is_empty() {
-        return Err(DeckError::NotADeck { file: name.into(), reason: "the file is empty".into() });
+        return Err(DeckError::NotADeck {
+            file: name.into(),
+            reason: "the file is empty".into(),
+        });
     }
     if bytes.iter().take(4096).filter(|b| **b < 0x09).count() > 16 {
-        return Err(DeckError::NotADeck { file: name.into(), reason: "the file is binary".into() });
+        return Err(DeckError::NotADeck {
+            file: name.into(),
+            reason: "the file is binary".into(),
+        });
     }
     let t = first.trim_start();
     if t.starts_with('"') || t.starts_with('\'') {
@@ -167,7 +178,10 @@ const EXTENSIONS: [&str; 2] = ["lin", "ain"];
 /// `case.ain` (any case). ATB's own example names its output `sledout.aou`
 /// after `sled.ain`, so a stem with a trailing `out` is tried next.
 pub fn beside(aou: &Path) -> Option<PathBuf> {
-    let dir = aou.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let dir = aou
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     let stem = aou.file_stem()?.to_string_lossy().to_ascii_lowercase();
     let stems: Vec<String> = match stem.strip_suffix("out") {
         Some(s) if !s.is_empty() => vec![stem.clone(), s.to_string()],
@@ -186,7 +200,9 @@ pub fn beside(aou: &Path) -> Option<PathBuf> {
     found.sort();
     // The exact stem before the `…out` one.
     found.sort_by_key(|p| {
-        p.file_stem().map(|x| x.to_string_lossy().to_ascii_lowercase()) != Some(stem.clone())
+        p.file_stem()
+            .map(|x| x.to_string_lossy().to_ascii_lowercase())
+            != Some(stem.clone())
     });
     found.into_iter().next()
 }
@@ -194,7 +210,8 @@ pub fn beside(aou: &Path) -> Option<PathBuf> {
 /// Read a deck from disk.
 pub fn read_path(path: impl AsRef<std::path::Path>) -> Result<Deck, DeckError> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|e| DeckError::Io(path.display().to_string(), e.to_string()))?;
+    let bytes = std::fs::read(path)
+        .map_err(|e| DeckError::Io(path.display().to_string(), e.to_string()))?;
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())

@@ -56,7 +56,10 @@ pub fn shortest(v: f64) -> String {
 /// (`F.1.a`, `F.3.a`, `F.4.a`, `D.7`: 18 values a card); other READs that
 /// run over several records continue on unlabelled lines (`E.4.b`, `C.3`).
 fn labels_each_record(card: &str) -> bool {
-    matches!(card, "F.1.a" | "F.3.a" | "F.4.a" | "D.7" | "F.8.a" | "F.8.b")
+    matches!(
+        card,
+        "F.1.a" | "F.3.a" | "F.4.a" | "D.7" | "F.8.a" | "F.8.b"
+    )
 }
 
 /// A list-directed deck.
@@ -147,7 +150,9 @@ impl Sink for AinSink {
         for s in steps {
             match s {
                 Step::Record => records.push(String::new()),
-                Step::Field { col, width, kind, .. } => {
+                Step::Field {
+                    col, width, kind, ..
+                } => {
                     let text = match (values.get(k), kind) {
                         (Some(Out::I(i)), _) => fit_int(*i, width),
                         (Some(Out::R(x)), Kind::Int) => fit_int(*x as i64, width),
@@ -194,7 +199,10 @@ impl Sink for AinSink {
                     Some(i) => l.get(..i).unwrap_or(l),
                     None => l,
                 };
-                let line: String = body.split_whitespace().map(|t| format!("{t:>12}")).collect();
+                let line: String = body
+                    .split_whitespace()
+                    .map(|t| format!("{t:>12}"))
+                    .collect();
                 self.out.push(line);
             }
         }
@@ -224,16 +232,56 @@ mod tests {
     #[test]
     fn lines_as_the_archive_writes_them() {
         let mut s = LinSink::default();
-        s.write("A.4", "2I4, 4F8.0", &[Out::I(4), Out::I(500), Out::R(0.002), Out::R(0.0005), Out::R(0.001), Out::R(6.25e-5)]);
-        s.write("E.4.b", "6F12.0", &(0..8).map(|k| Out::R(k as f64)).collect::<Vec<_>>());
+        s.write(
+            "A.4",
+            "2I4, 4F8.0",
+            &[
+                Out::I(4),
+                Out::I(500),
+                Out::R(0.002),
+                Out::R(0.0005),
+                Out::R(0.001),
+                Out::R(6.25e-5),
+            ],
+        );
+        s.write(
+            "E.4.b",
+            "6F12.0",
+            &(0..8).map(|k| Out::R(k as f64)).collect::<Vec<_>>(),
+        );
         let text = Box::new(s).finish();
         let lines: Vec<&str> = text.lines().collect();
-        assert_eq!(lines[0], "4    500    0.002    0.0005    0.001    6.25E-05    CARD A.4");
+        assert_eq!(
+            lines[0],
+            "4    500    0.002    0.0005    0.001    6.25E-05    CARD A.4"
+        );
         assert_eq!(lines[1], "0    1    2    3    4    5    CARD E.4.b");
         assert_eq!(lines[2], "6    7    ");
         let mut a = AinSink::default();
-        a.write("B.2", "A4, 2X, 10F6.0, I4", &[Out::S(" LT".into()), Out::R(34.772), Out::R(1.628), Out::R(1.0101), Out::R(1.7954), Out::R(5.168), Out::R(7.436), Out::R(3.778), Out::R(0.0), Out::R(0.0), Out::R(-0.072), Out::I(0)]);
+        a.write(
+            "B.2",
+            "A4, 2X, 10F6.0, I4",
+            &[
+                Out::S(" LT".into()),
+                Out::R(34.772),
+                Out::R(1.628),
+                Out::R(1.0101),
+                Out::R(1.7954),
+                Out::R(5.168),
+                Out::R(7.436),
+                Out::R(3.778),
+                Out::R(0.0),
+                Out::R(0.0),
+                Out::R(-0.072),
+                Out::I(0),
+            ],
+        );
         let t = Box::new(a).finish();
-        assert!(t.starts_with(" LT   34.7721.62801.01011.79545.16807.43603.7780.00000.00000-.0720   0  B.2"), "{t}");
+        assert!(
+            t.starts_with(
+                " LT   34.7721.62801.01011.79545.16807.43603.7780.00000.00000-.0720   0  B.2"
+            ),
+            "{t}"
+        );
     }
 }

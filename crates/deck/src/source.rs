@@ -62,12 +62,19 @@ pub fn lines(bytes: &[u8], fixed: bool) -> Vec<DeckLine> {
         Ok(s) => s.to_string(),
         Err(_) => bytes.iter().map(|b| *b as char).collect(),
     };
-    let text = text.strip_prefix('\u{feff}').unwrap_or(&text).replace('\0', " ");
+    let text = text
+        .strip_prefix('\u{feff}')
+        .unwrap_or(&text)
+        .replace('\0', " ");
     text.split('\n')
         .enumerate()
         .map(|(k, l)| {
             let l = l.strip_suffix('\r').unwrap_or(l).to_string();
-            let label = if fixed { fixed_label(&l) } else { lin_label(&l) };
+            let label = if fixed {
+                fixed_label(&l)
+            } else {
+                lin_label(&l)
+            };
             DeckLine {
                 number: u32::try_from(k + 1).unwrap_or(u32::MAX),
                 text: l,
@@ -120,7 +127,11 @@ pub trait Source {
         })?;
         let number = line.number;
         c.pos += 1;
-        c.records.push(Record { card: card.to_string(), line: number, lines: 1 });
+        c.records.push(Record {
+            card: card.to_string(),
+            line: number,
+            lines: 1,
+        });
         Ok(span(number, 0))
     }
     /// The next line's label, if it has one (for sections we read by label).
@@ -135,12 +146,20 @@ pub trait Source {
     /// Non-blank lines not consumed yet.
     fn remaining(&self) -> usize {
         let c = self.cursor();
-        c.lines.iter().skip(c.pos).filter(|l| !l.text.trim().is_empty()).count()
+        c.lines
+            .iter()
+            .skip(c.pos)
+            .filter(|l| !l.text.trim().is_empty())
+            .count()
     }
     /// Skip comment lines (a first item starting with `#`, CHECK_COMMENT).
     fn skip_comments(&mut self) {
         let c = self.cursor_mut();
-        while c.lines.get(c.pos).is_some_and(|l| l.text.trim_start().starts_with('#')) {
+        while c
+            .lines
+            .get(c.pos)
+            .is_some_and(|l| l.text.trim_start().starts_with('#'))
+        {
             c.pos += 1;
         }
     }
@@ -161,14 +180,23 @@ pub struct DeckCursor {
 
 impl DeckCursor {
     pub fn new(lines: Vec<DeckLine>, name: &str) -> Self {
-        DeckCursor { lines, pos: 0, records: Vec::new(), name: name.to_string() }
+        DeckCursor {
+            lines,
+            pos: 0,
+            records: Vec::new(),
+            name: name.to_string(),
+        }
     }
 
     /// The most values the rest of the deck can hold (every value takes at
     /// least one column): a READ asking for more is cut short, and is
     /// refused before anything is sized by the count.
     pub fn room(&self) -> usize {
-        self.lines.iter().skip(self.pos).map(|l| l.text.len() + 1).sum()
+        self.lines
+            .iter()
+            .skip(self.pos)
+            .map(|l| l.text.len() + 1)
+            .sum()
     }
 
     /// Refuse a READ of `n` values the deck cannot hold.
@@ -231,7 +259,13 @@ fn tokenize(line: &str) -> Vec<Token> {
             continue;
         }
         if c == '/' {
-            out.push(Token { text: String::new(), quoted: false, col: i, repeat: 1, slash: true });
+            out.push(Token {
+                text: String::new(),
+                quoted: false,
+                col: i,
+                repeat: 1,
+                slash: true,
+            });
             break;
         }
         if c == '"' || c == '\'' {
@@ -253,7 +287,13 @@ fn tokenize(line: &str) -> Vec<Token> {
                 s.push(d);
                 i += 1;
             }
-            out.push(Token { text: s, quoted: true, col: start, repeat: 1, slash: false });
+            out.push(Token {
+                text: s,
+                quoted: true,
+                col: start,
+                repeat: 1,
+                slash: false,
+            });
             continue;
         }
         let start = i;
@@ -268,7 +308,13 @@ fn tokenize(line: &str) -> Vec<Token> {
             }
             _ => (1, text),
         };
-        out.push(Token { text, quoted: false, col: start, repeat, slash: false });
+        out.push(Token {
+            text,
+            quoted: false,
+            col: start,
+            repeat,
+            slash: false,
+        });
     }
     out
 }
@@ -285,7 +331,9 @@ fn parse_real(t: &str) -> Option<f64> {
 
 impl ListSource {
     pub fn new(lines: Vec<DeckLine>, name: &str) -> Self {
-        ListSource { cur: DeckCursor::new(lines, name) }
+        ListSource {
+            cur: DeckCursor::new(lines, name),
+        }
     }
 
     fn err(&self, line: u32, col: usize, expected: String, found: String) -> DeckError {
@@ -332,16 +380,23 @@ impl Source for ListSource {
                             Kind::Real => Value::Real(0.0),
                             Kind::Text => Value::Text(String::new()),
                         };
-                        out.push(Val { value, span: span(number, tok.col) });
+                        out.push(Val {
+                            value,
+                            span: span(number, tok.col),
+                        });
                     }
                     break 'lines;
                 }
                 let kind = kinds.get(out.len()).copied().unwrap_or(Kind::Real);
                 let value = match kind {
                     Kind::Text => Some(Value::Text(tok.text.clone())),
-                    Kind::Int if !tok.quoted => parse_int(&tok.text)
-                        .map(Value::Int)
-                        .or_else(|| parse_real(&tok.text).filter(|v| v.fract() == 0.0).map(|v| Value::Int(v as i64))),
+                    Kind::Int if !tok.quoted => {
+                        parse_int(&tok.text).map(Value::Int).or_else(|| {
+                            parse_real(&tok.text)
+                                .filter(|v| v.fract() == 0.0)
+                                .map(|v| Value::Int(v as i64))
+                        })
+                    }
                     Kind::Real if !tok.quoted => parse_real(&tok.text).map(Value::Real),
                     _ => None,
                 };
@@ -349,13 +404,21 @@ impl Source for ListSource {
                     // A label or stray text where a number belongs: the line
                     // ends here (labels are never read, FORMAT.md §7.2).
                     if out.is_empty() && self.cur.pos == first_line + 1 {
-                        return Err(self.err(number, tok.col, format!("{card}: a {kind:?} value"), tok.text));
+                        return Err(self.err(
+                            number,
+                            tok.col,
+                            format!("{card}: a {kind:?} value"),
+                            tok.text,
+                        ));
                     }
                     continue 'lines;
                 };
                 for _ in 0..tok.repeat.max(1) {
                     if out.len() < n {
-                        out.push(Val { value: value.clone(), span: span(number, tok.col) });
+                        out.push(Val {
+                            value: value.clone(),
+                            span: span(number, tok.col),
+                        });
                     }
                 }
                 if out.len() >= n {
@@ -364,8 +427,17 @@ impl Source for ListSource {
             }
         }
         let used = u32::try_from(self.cur.pos - first_line).unwrap_or(u32::MAX);
-        let line = self.cur.lines.get(first_line).map(|l| l.number).unwrap_or(0);
-        self.cur.records.push(Record { card: card.to_string(), line, lines: used });
+        let line = self
+            .cur
+            .lines
+            .get(first_line)
+            .map(|l| l.number)
+            .unwrap_or(0);
+        self.cur.records.push(Record {
+            card: card.to_string(),
+            line,
+            lines: used,
+        });
         Ok(out)
     }
 
@@ -389,7 +461,9 @@ pub struct FixedSource {
 
 impl FixedSource {
     pub fn new(lines: Vec<DeckLine>, name: &str) -> Self {
-        FixedSource { cur: DeckCursor::new(lines, name) }
+        FixedSource {
+            cur: DeckCursor::new(lines, name),
+        }
     }
 }
 
@@ -418,7 +492,11 @@ fn fixed_number(field: &str, kind: Kind, decimals: usize) -> Option<Value> {
                 return Some(Value::Real(v));
             }
             // `1.5-3` → 1.5E-3
-            let k = t.char_indices().skip(1).find(|(_, c)| *c == '-' || *c == '+')?.0;
+            let k = t
+                .char_indices()
+                .skip(1)
+                .find(|(_, c)| *c == '-' || *c == '+')?
+                .0;
             let (m, e) = t.split_at(k);
             parse_real(&format!("{m}E{e}")).map(Value::Real)
         }
@@ -428,10 +506,13 @@ fn fixed_number(field: &str, kind: Kind, decimals: usize) -> Option<Value> {
 impl Source for FixedSource {
     fn peek_count(&self, fmt: &str) -> Option<i64> {
         let l = self.cur.lines.get(self.cur.pos)?;
-        let first = Format::parse(fmt).steps(1).into_iter().find_map(|s| match s {
-            Step::Field { col, width, .. } => Some((col, width)),
-            Step::Record => None,
-        })?;
+        let first = Format::parse(fmt)
+            .steps(1)
+            .into_iter()
+            .find_map(|s| match s {
+                Step::Field { col, width, .. } => Some((col, width)),
+                Step::Record => None,
+            })?;
         let field: String = l.text.chars().skip(first.0).take(first.1).collect();
         match fixed_number(&field, Kind::Int, 0)? {
             Value::Int(i) => Some(i),
@@ -443,24 +524,36 @@ impl Source for FixedSource {
         self.cur.check_room(card, n)?;
         let steps = Format::parse(fmt).steps(n);
         let first = self.cur.pos;
-        let mut line = self.cur.lines.get(self.cur.pos).cloned().ok_or_else(|| DeckError::Truncated {
-            file: self.cur.name.clone(),
-            card: card.to_string(),
-            expected: format!("{n} value(s)"),
-        })?;
+        let mut line =
+            self.cur
+                .lines
+                .get(self.cur.pos)
+                .cloned()
+                .ok_or_else(|| DeckError::Truncated {
+                    file: self.cur.name.clone(),
+                    card: card.to_string(),
+                    expected: format!("{n} value(s)"),
+                })?;
         self.cur.pos += 1;
         let mut out = Vec::with_capacity(n);
         for st in steps {
             match st {
                 Step::Record => {
-                    line = self.cur.lines.get(self.cur.pos).cloned().ok_or_else(|| DeckError::Truncated {
-                        file: self.cur.name.clone(),
-                        card: card.to_string(),
-                        expected: format!("{} more value(s)", n - out.len()),
+                    line = self.cur.lines.get(self.cur.pos).cloned().ok_or_else(|| {
+                        DeckError::Truncated {
+                            file: self.cur.name.clone(),
+                            card: card.to_string(),
+                            expected: format!("{} more value(s)", n - out.len()),
+                        }
                     })?;
                     self.cur.pos += 1;
                 }
-                Step::Field { col, width, kind, decimals } => {
+                Step::Field {
+                    col,
+                    width,
+                    kind,
+                    decimals,
+                } => {
                     let field: String = line.text.chars().skip(col).take(width).collect();
                     let value = match kind {
                         Kind::Text => Some(Value::Text(field.trim_end().to_string())),
@@ -475,13 +568,20 @@ impl Source for FixedSource {
                             found: field,
                         });
                     };
-                    out.push(Val { value, span: span(line.number, col) });
+                    out.push(Val {
+                        value,
+                        span: span(line.number, col),
+                    });
                 }
             }
         }
         let start = self.cur.lines.get(first).map(|l| l.number).unwrap_or(0);
         let used = u32::try_from(self.cur.pos - first).unwrap_or(u32::MAX);
-        self.cur.records.push(Record { card: card.to_string(), line: start, lines: used });
+        self.cur.records.push(Record {
+            card: card.to_string(),
+            line: start,
+            lines: used,
+        });
         Ok(out)
     }
 
@@ -517,7 +617,10 @@ mod tests {
         assert_eq!(t[9].f(), 1000.0);
         assert_eq!(t[6].span.line, 3);
         let r = s.read("X", "5I4", 5).unwrap();
-        assert_eq!(r.iter().map(|v| v.i()).collect::<Vec<_>>(), vec![0, 0, 0, 0, 0]);
+        assert_eq!(
+            r.iter().map(|v| v.i()).collect::<Vec<_>>(),
+            vec![0, 0, 0, 0, 0]
+        );
     }
 
     #[test]

@@ -12,7 +12,10 @@ fn decks() -> Vec<PathBuf> {
 
 /// What the `.aou` shows outside the echo, for a regenerated deck.
 fn extras(f: &atb_aou::AouFile) -> atb_deck::echo::EchoExtras {
-    atb_deck::echo::EchoExtras { points: f.time_history_points(), postprocessor: f.postprocessor_controls() }
+    atb_deck::echo::EchoExtras {
+        points: f.time_history_points(),
+        postprocessor: f.postprocessor_controls(),
+    }
 }
 
 #[test]
@@ -59,15 +62,28 @@ fn every_deck_matches_its_echo() {
         let f = atb_aou::read_path(&aou).unwrap();
         let d = atb_deck::read_path(&deck).unwrap();
         let c = atb_deck::compare::deck_vs_echo(&d.cards, &f.cards);
-        eprintln!("{}: {} compared, {} skipped", deck.display(), c.compared, c.skipped.len());
+        eprintln!(
+            "{}: {} compared, {} skipped",
+            deck.display(),
+            c.compared,
+            c.skipped.len()
+        );
         for s in &c.skipped {
             eprintln!("   skip {} {}: {}", s.card, s.field, s.reason);
         }
         for x in &c.differences {
-            eprintln!("   DIFF {} {}: deck {} echo {} (line {} / {})", x.card, x.field, x.deck, x.echo, x.deck_span.line, x.echo_span.line);
+            eprintln!(
+                "   DIFF {} {}: deck {} echo {} (line {} / {})",
+                x.card, x.field, x.deck, x.echo, x.deck_span.line, x.echo_span.line
+            );
         }
         assert!(c.differences.is_empty(), "{}", deck.display());
-        assert!(c.compared > 500, "{}: only {} values compared", deck.display(), c.compared);
+        assert!(
+            c.compared > 500,
+            "{}: only {} values compared",
+            deck.display(),
+            c.compared
+        );
     }
 }
 
@@ -83,27 +99,54 @@ fn regenerated_decks_reproduce_the_real_ones() {
         let f = atb_aou::read_path(aou).unwrap();
         let real = atb_deck::read_path(deck).unwrap();
         let r = regenerate(&f.cards, &extras(&f), real.format, &real.name).unwrap();
-        assert!(r.read_back.differences.is_empty(), "{}: {:#?}", aou.display(), r.read_back.differences);
+        assert!(
+            r.read_back.differences.is_empty(),
+            "{}: {:#?}",
+            aou.display(),
+            r.read_back.differences
+        );
         let cmp = atb_deck::compare::regenerated_vs_deck(&real.cards, &r.cards);
         let why = explain(&cmp.differences, &r.defaults);
-        eprintln!("{}: {} values, {} differ", deck.display(), cmp.compared, cmp.differences.len());
+        eprintln!(
+            "{}: {} values, {} differ",
+            deck.display(),
+            cmp.compared,
+            cmp.differences.len()
+        );
         for (d, w) in cmp.differences.iter().zip(&why) {
-            eprintln!("  {} {}: real {} regenerated {} — {w:?}", d.card, d.field, d.deck, d.echo);
-            assert_ne!(*w, Why::Unexplained, "{}: {} {}", deck.display(), d.card, d.field);
+            eprintln!(
+                "  {} {}: real {} regenerated {} — {w:?}",
+                d.card, d.field, d.deck, d.echo
+            );
+            assert_ne!(
+                *w,
+                Why::Unexplained,
+                "{}: {} {}",
+                deck.display(),
+                d.card,
+                d.field
+            );
             seen_precision += usize::from(*w == Why::EchoPrecision);
         }
         // Every card of the real deck is there again, in the same order —
         // but a B.2.b of zero angles that the real deck asked for with
         // LPMI = 1 (the echo cannot tell; LPMI is a listed default).
         let labels = |d: &atb_deck::Deck| {
-            d.records.iter().map(|r| r.card.clone()).filter(|c| c != "B.2.b").collect::<Vec<_>>()
+            d.records
+                .iter()
+                .map(|r| r.card.clone())
+                .filter(|c| c != "B.2.b")
+                .collect::<Vec<_>>()
         };
         let b2b = |d: &atb_deck::Deck| d.records.iter().filter(|r| r.card == "B.2.b").count();
         let back = atb_deck::read(r.text.as_bytes(), &real.name).unwrap();
         // … and but an H.12 card, whose layout is undocumented: the side
         // report says it was not written.
         let mut real_labels = labels(&real);
-        if r.defaults.iter().any(|d| d.card == "H.12" && d.written == "not written") {
+        if r.defaults
+            .iter()
+            .any(|d| d.card == "H.12" && d.written == "not written")
+        {
             real_labels.retain(|c| !c.starts_with("H.12"));
         }
         assert_eq!(labels(&back), real_labels, "{}", deck.display());
@@ -124,17 +167,36 @@ fn regenerated_values_keep_the_echo_digits() {
     let r = atb_deck::echo::regenerate(&f.cards, &extras(&f), real.format, "2657_4.LIN").unwrap();
     let cmp = atb_deck::compare::regenerated_vs_deck(&real.cards, &r.cards);
     // LT's weight: 29.92467 in the deck, printed 29.925 (F10.3), written 29.925.
-    let lt = cmp.differences.iter().find(|d| d.card == "B.2 segment 1 LT" && d.field == "weight").unwrap();
-    assert_eq!((lt.deck.as_str(), lt.echo.as_str(), lt.tolerance), ("29.92467", "29.925", 5e-4));
+    let lt = cmp
+        .differences
+        .iter()
+        .find(|d| d.card == "B.2 segment 1 LT" && d.field == "weight")
+        .unwrap();
+    assert_eq!(
+        (lt.deck.as_str(), lt.echo.as_str(), lt.tolerance),
+        ("29.92467", "29.925", 5e-4)
+    );
     assert_eq!(lt.deck_span.line, 8);
     let line8 = r.text.lines().find(|l| l.starts_with("\"LT")).unwrap();
     assert!(line8.contains(" 29.925 "), "{line8}");
     // The side report lists NFBOD, written 0.
-    assert!(r.defaults.iter().any(|d| d.card == "B.1" && d.field == "NFBOD" && d.written == "0"));
+    assert!(r
+        .defaults
+        .iter()
+        .any(|d| d.card == "B.1" && d.field == "NFBOD" && d.written == "0"));
     let sled = atb_aou::read_path(root.join("sled/sledout.aou")).unwrap();
     let real = atb_deck::read_path(root.join("sled/sled.ain")).unwrap();
-    let r = atb_deck::echo::regenerate(&sled.cards, &extras(&sled), atb_deck::DeckFormat::Ain, "sled.ain").unwrap();
+    let r = atb_deck::echo::regenerate(
+        &sled.cards,
+        &extras(&sled),
+        atb_deck::DeckFormat::Ain,
+        "sled.ain",
+    )
+    .unwrap();
     let cmp = atb_deck::compare::regenerated_vs_deck(&real.cards, &r.cards);
     let hmin = cmp.differences.iter().find(|d| d.field == "HMIN").unwrap();
-    assert_eq!((hmin.deck.as_str(), hmin.echo.as_str()), ("0.0000625", "0.000063"));
+    assert_eq!(
+        (hmin.deck.as_str(), hmin.echo.as_str()),
+        ("0.0000625", "0.000063")
+    );
 }

@@ -37,21 +37,38 @@ fn mutate(bytes: &[u8], rng: &mut Rng) -> Vec<u8> {
         2 => {
             let lines: Vec<&[u8]> = bytes.split(|c| *c == b'\n').collect();
             let k = rng.below(lines.len());
-            b = lines.iter().enumerate().filter(|(i, _)| *i != k).flat_map(|(_, l)| l.iter().copied().chain([b'\n'])).collect();
+            b = lines
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| *i != k)
+                .flat_map(|(_, l)| l.iter().copied().chain([b'\n']))
+                .collect();
         }
         // Duplicate a line.
         3 => {
             let lines: Vec<&[u8]> = bytes.split(|c| *c == b'\n').collect();
             let k = rng.below(lines.len());
-            b = lines.iter().enumerate().flat_map(|(i, l)| {
-                let n = if i == k { 2 } else { 1 };
-                std::iter::repeat_n(l.iter().copied().chain([b'\n']).collect::<Vec<u8>>(), n).flatten()
-            }).collect();
+            b = lines
+                .iter()
+                .enumerate()
+                .flat_map(|(i, l)| {
+                    let n = if i == k { 2 } else { 1 };
+                    std::iter::repeat_n(l.iter().copied().chain([b'\n']).collect::<Vec<u8>>(), n)
+                        .flatten()
+                })
+                .collect();
         }
         // A digit made huge or negative.
         4 => {
-            if let Some(i) = (0..b.len()).map(|_| rng.below(b.len())).find(|i| b[*i].is_ascii_digit()) {
-                let s: &[u8] = if rng.below(2) == 0 { b"99999999" } else { b"-7" };
+            if let Some(i) = (0..b.len())
+                .map(|_| rng.below(b.len()))
+                .find(|i| b[*i].is_ascii_digit())
+            {
+                let s: &[u8] = if rng.below(2) == 0 {
+                    b"99999999"
+                } else {
+                    b"-7"
+                };
                 b.splice(i..=i, s.iter().copied());
             }
         }
@@ -103,15 +120,24 @@ fn mutated_decks_never_panic() {
 /// beyond what the deck holds, are errors, not panics or huge allocations.
 #[test]
 fn huge_counts_are_errors() {
-    let Some(c) = atb_testkit::corpus() else { return };
+    let Some(c) = atb_testkit::corpus() else {
+        return;
+    };
     let text = std::fs::read_to_string(c.join("2657/2657_4.LIN")).unwrap();
     let f3a = text.lines().find(|l| l.contains("CARD F.3.a")).unwrap();
     let big = "9223372036854775807";
     let huge = text.replacen(f3a, &format!("{big}    {big}    2    2    2    3    1    2    2    0    1    2    3    0    0    CARD F.3.a"), 1);
-    let e = atb_deck::read(huge.as_bytes(), "huge.LIN").unwrap_err().to_string();
+    let e = atb_deck::read(huge.as_bytes(), "huge.LIN")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("huge.LIN"), "{e}");
     // A table of 10^15 points (E.4.a of function 4).
     let npi = text.replacen("5    CARD E.4.a", "1000000000000000    CARD E.4.a", 1);
-    let e = atb_deck::read(npi.as_bytes(), "npi.LIN").unwrap_err().to_string();
-    assert!(e.contains("card E.4.b") && e.contains("more than the"), "{e}");
+    let e = atb_deck::read(npi.as_bytes(), "npi.LIN")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("card E.4.b") && e.contains("more than the"),
+        "{e}"
+    );
 }

@@ -34,7 +34,11 @@ fn cumulative(t: &[f64], a: &[f64]) -> Vec<f64> {
     let mut s = 0.0;
     c.push(0.0);
     for k in 1..t.len().min(a.len()) {
-        let (Some(t0), Some(t1), Some(a0), Some(a1)) = (t.get(k - 1), t.get(k), a.get(k - 1), a.get(k)) else { break };
+        let (Some(t0), Some(t1), Some(a0), Some(a1)) =
+            (t.get(k - 1), t.get(k), a.get(k - 1), a.get(k))
+        else {
+            break;
+        };
         s += (t1 - t0) * (a0 + a1) / 2.0;
         c.push(s);
     }
@@ -51,9 +55,13 @@ pub fn hic(t: &[f64], a: &[f64], max_window: f64) -> Option<Hic> {
     let c = cumulative(t, a);
     let mut best: Option<Hic> = None;
     for i in 0..n {
-        let (Some(ti), Some(ci)) = (t.get(i), c.get(i)) else { continue };
+        let (Some(ti), Some(ci)) = (t.get(i), c.get(i)) else {
+            continue;
+        };
         for j in i + 1..n {
-            let (Some(tj), Some(cj)) = (t.get(j), c.get(j)) else { continue };
+            let (Some(tj), Some(cj)) = (t.get(j), c.get(j)) else {
+                continue;
+            };
             let d = tj - ti;
             if d > max_window + 1e-12 {
                 break;
@@ -67,7 +75,14 @@ pub fn hic(t: &[f64], a: &[f64], max_window: f64) -> Option<Hic> {
             }
             let v = d * mean.powf(2.5);
             if best.is_none_or(|b| v > b.value) {
-                best = Some(Hic { value: v, t1: *ti, t2: *tj, i1: i, i2: j, average: mean });
+                best = Some(Hic {
+                    value: v,
+                    t1: *ti,
+                    t2: *tj,
+                    i1: i,
+                    i2: j,
+                    average: mean,
+                });
             }
         }
     }
@@ -99,12 +114,21 @@ pub fn integral_between(t: &[f64], a: &[f64], x1: f64, x2: f64) -> Option<f64> {
         return None;
     }
     let mut pts: Vec<(f64, f64)> = vec![(x1, value_at(t, a, x1)?)];
-    pts.extend(t.iter().zip(a).filter(|(ti, _)| **ti > x1 && **ti < x2).map(|(ti, ai)| (*ti, *ai)));
+    pts.extend(
+        t.iter()
+            .zip(a)
+            .filter(|(ti, _)| **ti > x1 && **ti < x2)
+            .map(|(ti, ai)| (*ti, *ai)),
+    );
     pts.push((x2, value_at(t, a, x2)?));
-    Some(pts.windows(2).map(|w| match (w.first(), w.get(1)) {
-        (Some(p), Some(q)) => (q.0 - p.0) * (p.1 + q.1) / 2.0,
-        _ => 0.0,
-    }).sum())
+    Some(
+        pts.windows(2)
+            .map(|w| match (w.first(), w.get(1)) {
+                (Some(p), Some(q)) => (q.0 - p.0) * (p.1 + q.1) / 2.0,
+                _ => 0.0,
+            })
+            .sum(),
+    )
 }
 
 /// The Gadd Severity Index ∫ a^2.5 dt over the samples (trapezoid on a^2.5).
@@ -115,7 +139,10 @@ pub fn gadd(t: &[f64], a: &[f64]) -> f64 {
 
 /// The peak of `a` and its index.
 pub fn peak(a: &[f64]) -> Option<(usize, f64)> {
-    a.iter().enumerate().max_by(|x, y| x.1.total_cmp(y.1)).map(|(k, v)| (k, *v))
+    a.iter()
+        .enumerate()
+        .max_by(|x, y| x.1.total_cmp(y.1))
+        .map(|(k, v)| (k, *v))
 }
 
 /// The highest level the curve stays at or above for `duration` (s) in
@@ -126,7 +153,11 @@ pub fn clip(t: &[f64], a: &[f64], duration: f64) -> Option<f64> {
         t.windows(2)
             .zip(a.windows(2))
             .map(|(tw, aw)| {
-                let (Some(t0), Some(t1), Some(a0), Some(a1)) = (tw.first(), tw.get(1), aw.first(), aw.get(1)) else { return 0.0 };
+                let (Some(t0), Some(t1), Some(a0), Some(a1)) =
+                    (tw.first(), tw.get(1), aw.first(), aw.get(1))
+                else {
+                    return 0.0;
+                };
                 let h = t1 - t0;
                 match (*a0 >= level, *a1 >= level) {
                     (true, true) => h,
@@ -160,7 +191,16 @@ mod tests {
 
     fn rect(width: f64) -> (Vec<f64>, Vec<f64>) {
         let t: Vec<f64> = (0..=4000).map(|i| i as f64 * 1e-5).collect();
-        let a = t.iter().map(|x| if *x >= 0.002 && *x <= 0.002 + width + 1e-12 { 50.0 } else { 0.0 }).collect();
+        let a = t
+            .iter()
+            .map(|x| {
+                if *x >= 0.002 && *x <= 0.002 + width + 1e-12 {
+                    50.0
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         (t, a)
     }
 

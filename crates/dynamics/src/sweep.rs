@@ -224,7 +224,11 @@ pub fn contours(dvs: &[f64], ks: &[f64], table: &[SweepCell], levels: &[f64]) ->
                     let pts: Vec<(f64, f64)> = ls.0.iter().map(|c| (c.x, c.y)).collect();
                     interior_runs(&pts, nx as f64, ny as f64)
                 })
-                .map(|run| run.iter().map(|(x, y)| [axis(dvs, *x - 0.5), axis(ks, *y - 0.5)]).collect())
+                .map(|run| {
+                    run.iter()
+                        .map(|(x, y)| [axis(dvs, *x - 0.5), axis(ks, *y - 0.5)])
+                        .collect()
+                })
                 .collect();
             ContourLine {
                 level,
@@ -241,7 +245,9 @@ pub fn contours(dvs: &[f64], ks: &[f64], table: &[SweepCell], levels: &[f64]) ->
 /// value. `nx`, `ny` are the grid's dimensions.
 fn interior_runs(pts: &[(f64, f64)], nx: f64, ny: f64) -> Vec<Vec<(f64, f64)>> {
     let eps = 1e-9;
-    let inside = |p: &(f64, f64)| p.0 >= 0.5 - eps && p.0 <= nx - 0.5 + eps && p.1 >= 0.5 - eps && p.1 <= ny - 0.5 + eps;
+    let inside = |p: &(f64, f64)| {
+        p.0 >= 0.5 - eps && p.0 <= nx - 0.5 + eps && p.1 >= 0.5 - eps && p.1 <= ny - 0.5 + eps
+    };
     let mut out = Vec::new();
     let mut cur: Vec<(f64, f64)> = Vec::new();
     for p in pts {

@@ -121,4 +121,3 @@ pub fn force_n(unit: &str) -> Option<f64> {
         _ => None,
     }
 }
-

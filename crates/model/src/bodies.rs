@@ -269,7 +269,10 @@ fn human_set(b: &ArticulatedBody, segments: &[Segment], joints: &[Joint]) -> Opt
         b.segments.contains(&(base + k)) && parent_of(base + k) == Some(want)
     }) && b.segments.contains(&r);
     let (set, matched_by) = if tree {
-        ((1..=15).map(|k| base + k).collect::<Vec<_>>(), HumanMatch::JointTree)
+        (
+            (1..=15).map(|k| base + k).collect::<Vec<_>>(),
+            HumanMatch::JointTree,
+        )
     } else {
         // By names: the first segment of the body with each standard name.
         let mut set = Vec::new();
@@ -402,10 +405,11 @@ fn pick_subject(
         ([], _) => (None, "no body holds the standard 15-segment human".into()),
         ([only], _) => (Some(*only), "the only human body".into()),
         (many, Some(w)) => {
-            let best = many
-                .iter()
-                .copied()
-                .min_by(|a, b| (weight_lb(*a) - w).abs().total_cmp(&(weight_lb(*b) - w).abs()));
+            let best = many.iter().copied().min_by(|a, b| {
+                (weight_lb(*a) - w)
+                    .abs()
+                    .total_cmp(&(weight_lb(*b) - w).abs())
+            });
             match best {
                 Some(k) if (weight_lb(k) - w).abs() <= 0.02 * w => (
                     Some(k),
@@ -455,9 +459,13 @@ fn tokens(s: &str) -> Vec<Tok> {
     let chars: Vec<char> = s.chars().collect();
     let mut i = 0;
     while let Some(&c) = chars.get(i) {
-        if c.is_ascii_digit() || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())) {
+        if c.is_ascii_digit() || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit()))
+        {
             let start = i;
-            while chars.get(i).is_some_and(|d| d.is_ascii_digit() || *d == '.') {
+            while chars
+                .get(i)
+                .is_some_and(|d| d.is_ascii_digit() || *d == '.')
+            {
                 i += 1;
             }
             let text: String = chars.get(start..i).unwrap_or(&[]).iter().collect();

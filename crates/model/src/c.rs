@@ -236,7 +236,12 @@ impl VehicleSegments {
 /// NVEH + 1 (routine INPUT_VEHICLE).
 pub fn vehicle_segments(segments: &[crate::Segment], vehicles: &[Vehicle]) -> VehicleSegments {
     let nseg = segments.iter().map(|s| s.index).max().unwrap_or(0);
-    let names = |m: i64| segments.iter().find(|s| s.index == m).map(|s| s.symbol.clone());
+    let names = |m: i64| {
+        segments
+            .iter()
+            .find(|s| s.index == m)
+            .map(|s| s.symbol.clone())
+    };
     let mut out = VehicleSegments::default();
     let mut created = 0;
     for (k, v) in vehicles.iter().enumerate() {

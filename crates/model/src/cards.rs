@@ -14,7 +14,9 @@ use crate::c::VehicleSegments;
 use crate::d::{AdditionalEllipsoid, AppliedForce, ContactCounts, SpringDamper, Symmetry};
 use crate::f::Harness;
 use crate::g::{InitialConditions, TimeHistoryRequest};
-use crate::{Bodies, ForceFunction, Header, Joint, Plane, PlaneContact, Segment, SegmentContact, Vehicle};
+use crate::{
+    Bodies, ForceFunction, Header, Joint, Plane, PlaneContact, Segment, SegmentContact, Vehicle,
+};
 
 /// The input model of one case.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -116,7 +118,8 @@ impl Cards {
     /// Compute what is derived from the cards: the bodies and the vehicle
     /// segment numbers.
     pub fn derive(&mut self) {
-        self.bodies = crate::bodies::articulate(&self.header, &self.segments, &self.joints, &self.vehicles);
+        self.bodies =
+            crate::bodies::articulate(&self.header, &self.segments, &self.joints, &self.vehicles);
         self.vehicle_segments = crate::c::vehicle_segments(&self.segments, &self.vehicles);
     }
 

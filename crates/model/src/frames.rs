@@ -23,7 +23,9 @@
 
 use std::collections::BTreeMap;
 
-use nalgebra::{Isometry3, Matrix2, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion, Vector2, Vector3};
+use nalgebra::{
+    Isometry3, Matrix2, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion, Vector2, Vector3,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::c::VehicleSegments;
@@ -52,7 +54,10 @@ pub fn vehicle_rotation(angles_deg: [f64; 3]) -> Rotation3<f64> {
 }
 
 fn iso(origin: Vector3<f64>, r: Rotation3<f64>) -> Isometry3<f64> {
-    Isometry3::from_parts(Translation3::from(origin), UnitQuaternion::from_rotation_matrix(&r))
+    Isometry3::from_parts(
+        Translation3::from(origin),
+        UnitQuaternion::from_rotation_matrix(&r),
+    )
 }
 
 /// One segment's frame at t = 0.
@@ -174,7 +179,11 @@ pub fn initial_frames(
                 k,
                 format!(
                     "orientation relative to {} (IYPR(4) = {reference}) is not modelled",
-                    if reference < 0 { "the proximal joint's axes" } else { "a segment placed after it" }
+                    if reference < 0 {
+                        "the proximal joint's axes"
+                    } else {
+                        "a segment placed after it"
+                    }
                 ),
             );
             continue;
@@ -185,7 +194,10 @@ pub fn initial_frames(
                 None => {
                     out.missing.insert(
                         k,
-                        format!("position relative to segment {} (IREF4), which has no frame", p.iref4),
+                        format!(
+                            "position relative to segment {} (IREF4), which has no frame",
+                            p.iref4
+                        ),
                     );
                     continue;
                 }
@@ -238,7 +250,11 @@ pub fn normal_area(p: &[[f64; 3]; 3]) -> (Vector3<f64>, f64) {
 }
 
 /// Place `plane` in the frame of segment `frame_segment`.
-pub fn place_plane(plane: &Plane, frame_segment: i64, frames: &InitialFrames) -> Option<PlacedPlane> {
+pub fn place_plane(
+    plane: &Plane,
+    frame_segment: i64,
+    frames: &InitialFrames,
+) -> Option<PlacedPlane> {
     let f = frames.get(frame_segment)?;
     let [p1, p2, p3] = plane.points.map(|p| f.to_inertial(p));
     let p4 = p2 + (p3 - p1);
@@ -325,7 +341,13 @@ pub fn projected_ellipse(
     );
     let eig = p.symmetric_eigen();
     let axes = [0, 1].map(|k| {
-        let len = eig.eigenvalues.get(k).copied().unwrap_or(0.0).max(0.0).sqrt();
+        let len = eig
+            .eigenvalues
+            .get(k)
+            .copied()
+            .unwrap_or(0.0)
+            .max(0.0)
+            .sqrt();
         let dir = eig.eigenvectors.column(k).into_owned();
         dir * len
     });

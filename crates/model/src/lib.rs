@@ -46,15 +46,15 @@ pub mod e;
 pub mod f;
 pub mod frames;
 pub mod g;
-pub mod xref;
 mod span;
+pub mod xref;
 
 pub use a::{Header, Units};
 pub use b::{Joint, JointAxes, Segment, SubjectCard};
 pub use bodies::{ArticulatedBody, Bodies, BodyKind};
 pub use c::{PulseRow, Vehicle, VehicleKind, VehicleSegments};
+pub use cards::{Cards, ExtraCard};
 pub use d::Plane;
 pub use e::{ForceFunction, FunctionKind, FunctionPart};
 pub use f::{slot_roles, PlaneContact, SegmentContact, SlotRole};
-pub use cards::{Cards, ExtraCard};
 pub use span::{NotPrinted, Span, Warning};

@@ -45,7 +45,6 @@ impl std::fmt::Display for Span {
     }
 }
 
-
 /// A field the file did not print a value for: ATB printed asterisks because
 /// the value did not fit its Fortran field (e.g. a moment of inertia of
 /// 28 000 lb·s²·in in an F9.4 field). The model keeps the field's place and

@@ -79,8 +79,7 @@ pub fn cross_check(cards: &Cards) -> Vec<Warning> {
     let nseg = cards.segments.len() as i64;
     let vsegs = cards.vehicle_segments.clone();
     let ground = vsegs.ground;
-    let seg_ok =
-        |s: i64| (s >= 1 && s <= nseg) || vsegs.vehicle_at(s).is_some() || s == ground;
+    let seg_ok = |s: i64| (s >= 1 && s <= nseg) || vsegs.vehicle_at(s).is_some() || s == ground;
     let mut odd_segments: std::collections::BTreeMap<i64, (Span, usize)> =
         std::collections::BTreeMap::new();
     let fn_ok = |n: i64| n == 0 || cards.functions.iter().any(|f| f.number == n.abs());

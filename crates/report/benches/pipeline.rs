@@ -72,33 +72,48 @@ fn batch(c: &mut Criterion) {
     let mut g = c.benchmark_group("batch");
     g.sample_size(10);
     for threads in [1usize, 2] {
-        let Ok(pool) = rayon::ThreadPoolBuilder::new().num_threads(threads).build() else { continue };
-        g.bench_with_input(BenchmarkId::new("check_corpus", threads), &files, |b, files| {
-            b.iter(|| {
-                pool.install(|| {
-                    files
-                        .par_iter()
-                        .filter_map(|p| atb_aou::read_path(p).ok())
-                        .map(|f| atb_checks::audit(&f, &Default::default()).items.len())
-                        .sum::<usize>()
+        let Ok(pool) = rayon::ThreadPoolBuilder::new().num_threads(threads).build() else {
+            continue;
+        };
+        g.bench_with_input(
+            BenchmarkId::new("check_corpus", threads),
+            &files,
+            |b, files| {
+                b.iter(|| {
+                    pool.install(|| {
+                        files
+                            .par_iter()
+                            .filter_map(|p| atb_aou::read_path(p).ok())
+                            .map(|f| atb_checks::audit(&f, &Default::default()).items.len())
+                            .sum::<usize>()
+                    })
                 })
-            })
-        });
-        g.bench_with_input(BenchmarkId::new("report_corpus", threads), &files, |b, files| {
-            b.iter(|| {
-                pool.install(|| {
-                    files
-                        .par_iter()
-                        .filter_map(|p| {
-                            let bytes = std::fs::read(p).ok()?;
-                            let f = atb_aou::read_path(p).ok()?;
-                            let a = atb_report::analysis::analyse(f, &bytes, "x.aou", &Default::default());
-                            Some(atb_report::build(&a).0.len())
-                        })
-                        .sum::<usize>()
+            },
+        );
+        g.bench_with_input(
+            BenchmarkId::new("report_corpus", threads),
+            &files,
+            |b, files| {
+                b.iter(|| {
+                    pool.install(|| {
+                        files
+                            .par_iter()
+                            .filter_map(|p| {
+                                let bytes = std::fs::read(p).ok()?;
+                                let f = atb_aou::read_path(p).ok()?;
+                                let a = atb_report::analysis::analyse(
+                                    f,
+                                    &bytes,
+                                    "x.aou",
+                                    &Default::default(),
+                                );
+                                Some(atb_report::build(&a).0.len())
+                            })
+                            .sum::<usize>()
+                    })
                 })
-            })
-        });
+            },
+        );
     }
     g.finish();
 }

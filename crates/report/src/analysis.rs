@@ -66,7 +66,10 @@ pub fn rerun(file: &AouFile, name: &str, t: &atb_checks::Thresholds) -> Rerun {
         r.notes.push("no plane title names a seat back, so there is no backrest law to replace (name the planes with --planes if one is)".into());
     }
     match &severity {
-        Ok(s) => r.notes.push(format!("a Δv grid scales the crash through {} (the case's own {:.2} mph)", s.carried_by, s.dv_mph)),
+        Ok(s) => r.notes.push(format!(
+            "a Δv grid scales the crash through {} (the case's own {:.2} mph)",
+            s.carried_by, s.dv_mph
+        )),
         Err(e) => r.notes.push(format!("no Δv grid: {e}")),
     }
     r.commands = crate::rerun::commands(name, backrest, severity.is_ok());
@@ -89,7 +92,10 @@ pub fn analyse(file: AouFile, source: &[u8], name: &str, opts: &Options) -> Anal
     let reconstructions = reconstructions(&file);
     let conv = atb_checks::units::Conv::new(&file.header.units);
     let fit = if !is_in_lb_s(&file) {
-        Err("the rod model works in inches, pounds and seconds, and this file uses other units".to_string())
+        Err(
+            "the rod model works in inches, pounds and seconds, and this file uses other units"
+                .to_string(),
+        )
     } else {
         atb_checks::case_model::rod_model_fit(&file, &opts.thresholds, &conv)
     };

@@ -141,14 +141,19 @@ fn csv_header(cols: &[String]) -> String {
 
 /// The corner of the plot a legend covers the fewest points in (a box of
 /// 45 % of the width and 30 % of the height).
-fn emptiest_corner(pts: &[(f64, f64)], x: std::ops::Range<f64>, y: std::ops::Range<f64>) -> SeriesLabelPosition {
+fn emptiest_corner(
+    pts: &[(f64, f64)],
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+) -> SeriesLabelPosition {
     let (w, h) = (x.end - x.start, y.end - y.start);
     let count = |left: bool, top: bool| {
         pts.iter()
             .filter(|(px, py)| {
                 let fx = (px - x.start) / w;
                 let fy = (py - y.start) / h;
-                (if left { fx < 0.45 } else { fx > 0.55 }) && (if top { fy > 0.7 } else { fy < 0.3 })
+                (if left { fx < 0.45 } else { fx > 0.55 })
+                    && (if top { fy > 0.7 } else { fy < 0.3 })
             })
             .count()
     };
@@ -1012,9 +1017,15 @@ fn head_resultant(a: &Analysis) -> Vec<Figure> {
     use atb_checks::checks::injury_hic::head_series;
     use atb_dynamics::injury::hic;
     let f = &a.file;
-    let Some(h) = head_series(f) else { return vec![] };
+    let Some(h) = head_series(f) else {
+        return vec![];
+    };
     let ms: Vec<f64> = h.time_s.iter().map(|t| t * 1000.0).collect();
-    let pts: Vec<(f64, f64)> = ms.iter().copied().zip(h.resultant.iter().copied()).collect();
+    let pts: Vec<(f64, f64)> = ms
+        .iter()
+        .copied()
+        .zip(h.resultant.iter().copied())
+        .collect();
     let h15 = hic(&h.time_s, h.resultant, 0.015);
     let h36 = hic(&h.time_s, h.resultant, 0.036);
     let atb = f.injury.iter().find_map(|r| r.hic());
@@ -1031,22 +1042,47 @@ fn head_resultant(a: &Analysis) -> Vec<Figure> {
         for (k, (name, w)) in [("HIC36", &h36), ("HIC15", &h15)].iter().enumerate() {
             if let Some(w) = w {
                 let col = colour(k + 2);
-                c.draw_series(std::iter::once(Rectangle::new([(w.t1 * 1000.0, 0.0), (w.t2 * 1000.0, ymax)], col.mix(0.18).filled())))?
-                    .label(format!("{name} {} over {}–{} ms", atb_checks::checklist::fmt_num(w.value), w.t1 * 1000.0, w.t2 * 1000.0))
-                    .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 20, y + 5)], col.mix(0.4).filled()));
+                c.draw_series(std::iter::once(Rectangle::new(
+                    [(w.t1 * 1000.0, 0.0), (w.t2 * 1000.0, ymax)],
+                    col.mix(0.18).filled(),
+                )))?
+                .label(format!(
+                    "{name} {} over {}–{} ms",
+                    atb_checks::checklist::fmt_num(w.value),
+                    w.t1 * 1000.0,
+                    w.t2 * 1000.0
+                ))
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 20, y + 5)], col.mix(0.4).filled())
+                });
             }
         }
         if let Some(p) = atb {
             for x in [p.start_ms, p.end_ms] {
-                c.draw_series(DashedLineSeries::new(vec![(x, 0.0), (x, ymax)], 5, 4, BLACK.stroke_width(1)))?;
+                c.draw_series(DashedLineSeries::new(
+                    vec![(x, 0.0), (x, ymax)],
+                    5,
+                    4,
+                    BLACK.stroke_width(1),
+                ))?;
             }
-            c.draw_series(std::iter::once(PathElement::new(vec![(p.start_ms, 0.0), (p.start_ms, 0.0)], BLACK)))?
-                .label(format!("ATB's HIC {} window {}–{} ms (dashed)", p.value, p.start_ms, p.end_ms))
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 6, y), (x + 10, y), (x + 16, y)], BLACK));
+            c.draw_series(std::iter::once(PathElement::new(
+                vec![(p.start_ms, 0.0), (p.start_ms, 0.0)],
+                BLACK,
+            )))?
+            .label(format!(
+                "ATB's HIC {} window {}–{} ms (dashed)",
+                p.value, p.start_ms, p.end_ms
+            ))
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 6, y), (x + 10, y), (x + 16, y)], BLACK)
+            });
         }
         c.draw_series(LineSeries::new(pts.clone(), colour(0).stroke_width(2)))?
             .label("printed resultant (linear between samples)")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour(0).stroke_width(2)));
+            .legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], colour(0).stroke_width(2))
+            });
         c.draw_series(pts.iter().map(|p| Circle::new(*p, 2, colour(0).filled())))?;
         let x = span(ms.iter().copied());
         legend(&mut c, emptiest_corner(&pts, x, 0.0..ymax))?;

@@ -40,7 +40,10 @@ pub fn build(a: &analysis::Analysis) -> Files {
     files
         .0
         .push(("checklist.md".into(), markdown::checklist(a).into_bytes()));
-    files.0.push(("data/peak-values.csv".into(), peak_values_csv(a).into_bytes()));
+    files.0.push((
+        "data/peak-values.csv".into(),
+        peak_values_csv(a).into_bytes(),
+    ));
     let json = serde_json::to_vec_pretty(&a.checklist).unwrap_or_default();
     files.0.push(("checklist.json".into(), json));
     for f in &figs {
@@ -58,8 +61,16 @@ pub fn build(a: &analysis::Analysis) -> Files {
 
 /// Every printed channel's peak (`data/peak-values.csv`).
 pub fn peak_values_csv(a: &analysis::Analysis) -> String {
-    let q = |s: &str| if s.contains([',', '"']) { format!("\"{}\"", s.replace('"', "\"\"")) } else { s.to_string() };
-    let mut out = "unit,file,series,channel,unit of measure,peak magnitude,signed extreme,time (ms),source\n".to_string();
+    let q = |s: &str| {
+        if s.contains([',', '"']) {
+            format!("\"{}\"", s.replace('"', "\"\""))
+        } else {
+            s.to_string()
+        }
+    };
+    let mut out =
+        "unit,file,series,channel,unit of measure,peak magnitude,signed extreme,time (ms),source\n"
+            .to_string();
     for s in &a.file.time_histories {
         for p in s.peaks() {
             out += &format!(

@@ -90,7 +90,11 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
             b.segment_range(),
             atb_checks::checklist::fmt_num(b.weight),
             cell(&h.units.mass),
-            if f.bodies.subject() == Some(b) { " — the subject" } else { "" },
+            if f.bodies.subject() == Some(b) {
+                " — the subject"
+            } else {
+                ""
+            },
             b.span.page,
             b.span.line
         );
@@ -190,7 +194,11 @@ pub fn report(a: &Analysis, figures: &[Figure]) -> String {
         let _ = writeln!(s, "{what}:\n\n```sh\n{cmd}\n```\n");
     }
     if let Some(g) = &a.rerun.grid {
-        let _ = writeln!(s, "### Results of the grid\n\n{}", crate::rerun::table_markdown(g));
+        let _ = writeln!(
+            s,
+            "### Results of the grid\n\n{}",
+            crate::rerun::table_markdown(g)
+        );
         for m in crate::rerun::marked(g) {
             let _ = writeln!(s, "- {}", cell(&m));
         }

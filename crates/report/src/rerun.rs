@@ -55,7 +55,10 @@ fn cell(g: &GridResult, k: f64, dv: f64) -> String {
     match g.at(k, dv) {
         None => String::new(),
         Some(r) => {
-            let rod = r.rod_shear_lb.map(|v| format!(" (rod {})", fmt_num(v))).unwrap_or_default();
+            let rod = r
+                .rod_shear_lb
+                .map(|v| format!(" (rod {})", fmt_num(v)))
+                .unwrap_or_default();
             match (r.status, r.peak_shear_lb) {
                 (RunStatus::Completed, Some(v)) => format!("{}{rod}", fmt_num(v)),
                 (RunStatus::NotConverged, Some(v)) => format!("{} †{rod}", fmt_num(v)),
@@ -129,10 +132,26 @@ pub fn marked(g: &GridResult) -> Vec<String> {
 
 fn summary(g: &GridResult) -> String {
     let n = g.runs.len();
-    let done = g.runs.iter().filter(|r| r.status == RunStatus::Completed).count();
-    let nc = g.runs.iter().filter(|r| r.status == RunStatus::NotConverged).count();
-    let failed = g.runs.iter().filter(|r| r.status == RunStatus::Failed).count();
-    let notrun = g.runs.iter().filter(|r| r.status == RunStatus::NotRun).count();
+    let done = g
+        .runs
+        .iter()
+        .filter(|r| r.status == RunStatus::Completed)
+        .count();
+    let nc = g
+        .runs
+        .iter()
+        .filter(|r| r.status == RunStatus::NotConverged)
+        .count();
+    let failed = g
+        .runs
+        .iter()
+        .filter(|r| r.status == RunStatus::Failed)
+        .count();
+    let notrun = g
+        .runs
+        .iter()
+        .filter(|r| r.status == RunStatus::NotRun)
+        .count();
     format!("{n} runs: {done} completed, {nc} did not converge, {failed} failed, {notrun} not run")
 }
 
@@ -160,7 +179,11 @@ pub fn grid_section(g: &GridResult, figs: &[&Figure], figure_dir: &str) -> Marku
 pub fn grid_files(g: &GridResult) -> Files {
     let figs = figures(g);
     let mut files = Files::default();
-    let mut md = format!("# Counterfactual grid of {}\n\n{}\n\n", g.manifest.source, summary(g));
+    let mut md = format!(
+        "# Counterfactual grid of {}\n\n{}\n\n",
+        g.manifest.source,
+        summary(g)
+    );
     md += "Peak lumbar A-P shear (lb) from ATB; the rod model's prediction in brackets; † convergence failures.\n\n";
     md += &table_markdown(g);
     let bad = marked(g);
@@ -175,8 +198,13 @@ pub fn grid_files(g: &GridResult) -> Files {
         md += &format!("![{}](figures/{}.svg)\n\n{}\n\n", f.title, f.id, f.caption);
     }
     files.0.push(("table1.md".into(), md.into_bytes()));
-    files.0.push(("table1.csv".into(), table_csv(g).into_bytes()));
-    files.0.push(("grid.json".into(), serde_json::to_vec_pretty(g).unwrap_or_default()));
+    files
+        .0
+        .push(("table1.csv".into(), table_csv(g).into_bytes()));
+    files.0.push((
+        "grid.json".into(),
+        serde_json::to_vec_pretty(g).unwrap_or_default(),
+    ));
     let page = html! {
         (maud::DOCTYPE)
         html lang="en" {
@@ -185,10 +213,18 @@ pub fn grid_files(g: &GridResult) -> Files {
             body { h1 { "Counterfactual grid: " (g.manifest.source) } (grid_section(g, &figs.iter().collect::<Vec<_>>(), "figures/")) }
         }
     };
-    files.0.push(("index.html".into(), page.into_string().into_bytes()));
+    files
+        .0
+        .push(("index.html".into(), page.into_string().into_bytes()));
     for f in &figs {
-        files.0.push((PathBuf::from("figures").join(format!("{}.svg", f.id)), f.svg.clone().into_bytes()));
-        files.0.push((PathBuf::from("figures").join(format!("{}.csv", f.id)), f.csv.clone().into_bytes()));
+        files.0.push((
+            PathBuf::from("figures").join(format!("{}.svg", f.id)),
+            f.svg.clone().into_bytes(),
+        ));
+        files.0.push((
+            PathBuf::from("figures").join(format!("{}.csv", f.id)),
+            f.csv.clone().into_bytes(),
+        ));
     }
     files
 }

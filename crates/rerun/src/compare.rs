@@ -43,16 +43,22 @@ impl Run {
     /// file that opens like a `.LIN`).
     pub fn load(path: &Path) -> Result<Run, RerunError> {
         let name = path.display().to_string();
-        let ext = path.extension().map(|x| x.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+        let ext = path
+            .extension()
+            .map(|x| x.to_string_lossy().to_ascii_lowercase())
+            .unwrap_or_default();
         let deck_like = match ext.as_str() {
             "lin" | "ain" => true,
             "aou" => false,
-            _ => std::fs::read(path).is_ok_and(|b| atb_deck::detect(&b, "") == Ok(atb_deck::DeckFormat::Lin)),
+            _ => std::fs::read(path)
+                .is_ok_and(|b| atb_deck::detect(&b, "") == Ok(atb_deck::DeckFormat::Lin)),
         };
         let side = if deck_like {
             Side::Deck(Box::new(atb_deck::read_path(path)?))
         } else {
-            Side::Output(Box::new(atb_aou::read_path(path).map_err(|e| RerunError::Case(e.to_string()))?))
+            Side::Output(Box::new(
+                atb_aou::read_path(path).map_err(|e| RerunError::Case(e.to_string()))?,
+            ))
         };
         Ok(Run { name, side })
     }
@@ -91,17 +97,28 @@ impl Run {
         let says = |s: &str| s.to_ascii_uppercase().contains("RESTART");
         match rule {
             0 => {
-                let file = Path::new(&self.name).file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                let file = Path::new(&self.name)
+                    .file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_default();
                 says(&file).then(|| format!("its file name {file:?}"))
             }
-            1 => c.header.description.iter().find(|d| says(d)).map(|d| format!("its description {:?}", d.trim())),
+            1 => c
+                .header
+                .description
+                .iter()
+                .find(|d| says(d))
+                .map(|d| format!("its description {:?}", d.trim())),
             _ => c
                 .vehicles
                 .iter()
                 .find(|v| {
                     let moving = v.params.vips != 0.0
                         || v.spline.as_ref().is_some_and(|sp| {
-                            sp.initial_velocity.iter().chain(&sp.initial_angular_velocity_deg).any(|x| *x != 0.0)
+                            sp.initial_velocity
+                                .iter()
+                                .chain(&sp.initial_angular_velocity_deg)
+                                .any(|x| *x != 0.0)
                         });
                     says(&v.title) && moving
                 })
@@ -192,15 +209,33 @@ pub fn compare(a: &Run, b: &Run) -> RunComparison {
     let (mode, diffs, compared, skipped, swap) = match (&a.side, &b.side) {
         (Side::Deck(d), Side::Output(f)) => {
             let c = atb_deck::compare::deck_vs_echo(&d.cards, &f.cards);
-            ("a deck against an output: within the echo's print precision", c.differences, c.compared, c.skipped, false)
+            (
+                "a deck against an output: within the echo's print precision",
+                c.differences,
+                c.compared,
+                c.skipped,
+                false,
+            )
         }
         (Side::Output(f), Side::Deck(d)) => {
             let c = atb_deck::compare::deck_vs_echo(&d.cards, &f.cards);
-            ("an output against a deck: within the echo's print precision", c.differences, c.compared, c.skipped, true)
+            (
+                "an output against a deck: within the echo's print precision",
+                c.differences,
+                c.compared,
+                c.skipped,
+                true,
+            )
         }
         _ => {
             let c = atb_deck::compare::cards(a.cards(), b.cards());
-            ("two runs of the same kind: every value that differs", c.differences, c.compared, c.skipped, false)
+            (
+                "two runs of the same kind: every value that differs",
+                c.differences,
+                c.compared,
+                c.skipped,
+                false,
+            )
         }
     };
     let restart = restart_of(a, b);
@@ -225,7 +260,10 @@ pub fn compare(a: &Run, b: &Run) -> RunComparison {
             }
         })
         .collect();
-    let not_compared = skipped.iter().map(|s| format!("{} {}: {}", s.card, s.field, s.reason)).collect();
+    let not_compared = skipped
+        .iter()
+        .map(|s| format!("{} {}: {}", s.card, s.field, s.reason))
+        .collect();
     let (channels, only_a, only_b) = match (a.output(), b.output()) {
         (Some(fa), Some(fb)) => channels(fa, fb),
         _ => (Vec::new(), Vec::new(), Vec::new()),
@@ -245,7 +283,11 @@ pub fn compare(a: &Run, b: &Run) -> RunComparison {
 }
 
 fn series_key(s: &TimeSeries) -> String {
-    format!("{:?} {}", s.kind, s.title.split_whitespace().collect::<Vec<_>>().join(" "))
+    format!(
+        "{:?} {}",
+        s.kind,
+        s.title.split_whitespace().collect::<Vec<_>>().join(" ")
+    )
 }
 
 /// `(item label, column name)` of each column.
@@ -253,14 +295,21 @@ fn column_keys(s: &TimeSeries) -> Vec<(String, String)> {
     s.columns
         .iter()
         .map(|c| {
-            let item = c.item.and_then(|i| s.items.get(i)).map(|i| i.label()).unwrap_or_default();
+            let item = c
+                .item
+                .and_then(|i| s.items.get(i))
+                .map(|i| i.label())
+                .unwrap_or_default();
             (item, c.name.clone())
         })
         .collect()
 }
 
 fn peak(v: &[f64]) -> Option<(usize, f64)> {
-    v.iter().enumerate().max_by(|x, y| x.1.abs().total_cmp(&y.1.abs())).map(|(k, x)| (k, *x))
+    v.iter()
+        .enumerate()
+        .max_by(|x, y| x.1.abs().total_cmp(&y.1.abs()))
+        .map(|(k, x)| (k, *x))
 }
 
 /// Linear interpolation of `(t, v)` at `x` (None outside).
@@ -291,12 +340,24 @@ fn channels(fa: &AouFile, fb: &AouFile) -> (Vec<Channel>, Vec<String>, Vec<Strin
                 continue;
             };
             matched_b.push((sb.unit, cb));
-            let (Some(va), Some(vb)) = (sa.values.get(ca), sb.values.get(cb)) else { continue };
-            let (Some((ia, pa)), Some((ib, pb))) = (peak(va), peak(vb)) else { continue };
+            let (Some(va), Some(vb)) = (sa.values.get(ca), sb.values.get(cb)) else {
+                continue;
+            };
+            let (Some((ia, pa)), Some((ib, pb))) = (peak(va), peak(vb)) else {
+                continue;
+            };
             // B on A's times within both spans.
             let (ta, tb) = (&sa.time_ms, &sb.time_ms);
-            let lo = ta.first().copied().unwrap_or(0.0).max(tb.first().copied().unwrap_or(0.0));
-            let hi = ta.last().copied().unwrap_or(0.0).min(tb.last().copied().unwrap_or(0.0));
+            let lo = ta
+                .first()
+                .copied()
+                .unwrap_or(0.0)
+                .max(tb.first().copied().unwrap_or(0.0));
+            let hi = ta
+                .last()
+                .copied()
+                .unwrap_or(0.0)
+                .min(tb.last().copied().unwrap_or(0.0));
             let (mut ref_v, mut cmp_v) = (Vec::new(), Vec::new());
             for (t, x) in ta.iter().zip(va) {
                 if *t >= lo - 1e-9 && *t <= hi + 1e-9 {
@@ -306,8 +367,13 @@ fn channels(fa: &AouFile, fb: &AouFile) -> (Vec<Channel>, Vec<String>, Vec<Strin
                     }
                 }
             }
-            let rating = (ref_v.len() >= 3 && ref_v.iter().any(|x| *x != 0.0)).then(|| atb_dynamics::iso18571::rate(&cmp_v, &ref_v));
-            let unit = sa.columns.get(ca).map(|c| c.unit.clone()).unwrap_or_default();
+            let rating = (ref_v.len() >= 3 && ref_v.iter().any(|x| *x != 0.0))
+                .then(|| atb_dynamics::iso18571::rate(&cmp_v, &ref_v));
+            let unit = sa
+                .columns
+                .get(ca)
+                .map(|c| c.unit.clone())
+                .unwrap_or_default();
             out.push(Channel {
                 series: format!("unit {} {:?}", sa.unit, sa.title.trim()),
                 channel: format!("{}: {}", k.0, k.1),
@@ -318,7 +384,11 @@ fn channels(fa: &AouFile, fb: &AouFile) -> (Vec<Channel>, Vec<String>, Vec<Strin
                 b_peak: pb,
                 b_time_ms: tb.get(ib).copied().unwrap_or(f64::NAN),
                 b_at: sb.rows.get(ib).map(|s| fb.cite(*s)).unwrap_or_default(),
-                change: if pa != 0.0 { pb.abs() / pa.abs() - 1.0 } else { f64::NAN },
+                change: if pa != 0.0 {
+                    pb.abs() / pa.abs() - 1.0
+                } else {
+                    f64::NAN
+                },
                 iso18571: rating.map(|r| r.overall),
                 grade: rating.map(|r| r.grade.to_string()),
             });
@@ -342,7 +412,12 @@ pub fn text(c: &RunComparison) -> String {
         s += &format!("{r}: its initial conditions, run length and restart vehicle differ by construction (marked ~)\n");
     }
     let n = c.model_changes().count();
-    s += &format!("\n{} input difference(s) of {} values compared ({} not explained by a restart)\n", c.inputs.len(), c.compared, n);
+    s += &format!(
+        "\n{} input difference(s) of {} values compared ({} not explained by a restart)\n",
+        c.inputs.len(),
+        c.compared,
+        n
+    );
     for d in &c.inputs {
         s += &format!(
             "{} {} {}: A {} | B {}   [A: {}] [B: {}]\n",
@@ -367,8 +442,17 @@ pub fn text(c: &RunComparison) -> String {
                 fmt_num(ch.a_time_ms),
                 fmt_num(ch.b_peak),
                 fmt_num(ch.b_time_ms),
-                if ch.change.is_finite() { atb_checks::checklist::fmt_pct(ch.change * 100.0) } else { "—".into() },
-                ch.iso18571.map(|r| format!("; ISO/TS 18571 {r:.3} ({})", ch.grade.clone().unwrap_or_default())).unwrap_or_default()
+                if ch.change.is_finite() {
+                    atb_checks::checklist::fmt_pct(ch.change * 100.0)
+                } else {
+                    "—".into()
+                },
+                ch.iso18571
+                    .map(|r| format!(
+                        "; ISO/TS 18571 {r:.3} ({})",
+                        ch.grade.clone().unwrap_or_default()
+                    ))
+                    .unwrap_or_default()
             );
         }
         for x in &c.only_a {

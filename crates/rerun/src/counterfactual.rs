@@ -204,9 +204,19 @@ pub fn severity(file: &AouFile) -> Result<Severity, RerunError> {
         _ => return Err(RerunError::Case(format!("the crash is delivered as {} but no vehicle carries it", d.kind.label()))),
     };
     if dv.is_nan() || dv <= 0.0 {
-        return Err(RerunError::Case(format!("{carried_by} has no severity ({} {vel}) to scale", fmt_num(dv))));
+        return Err(RerunError::Case(format!(
+            "{carried_by} has no severity ({} {vel}) to scale",
+            fmt_num(dv)
+        )));
     }
-    Ok(Severity { kind: d.kind, dv, dv_mph: mph(dv), carried_by, span, target })
+    Ok(Severity {
+        kind: d.kind,
+        dv,
+        dv_mph: mph(dv),
+        carried_by,
+        span,
+        target,
+    })
 }
 
 /// Grid point names: `k100-dv8` (lb/in, mph), `k100`, `dv8`, or `rerun`.
@@ -221,7 +231,12 @@ pub fn point_name(k: Option<f64>, dv: Option<f64>) -> String {
 }
 
 /// Every deck the request asks for, from `base` (the echo made writable).
-pub fn points(file: &AouFile, base: &Cards, req: &Request, t: &Thresholds) -> Result<Vec<Point>, RerunError> {
+pub fn points(
+    file: &AouFile,
+    base: &Cards,
+    req: &Request,
+    t: &Thresholds,
+) -> Result<Vec<Point>, RerunError> {
     let ks: Vec<Option<f64>> = if req.ks_lb_in.is_empty() {
         vec![req.backrest_lb_in]
     } else {
@@ -239,7 +254,11 @@ pub fn points(file: &AouFile, base: &Cards, req: &Request, t: &Thresholds) -> Re
             "no plane title names a seat back, so there is no backrest law to replace; name the planes with --planes".into(),
         ));
     }
-    let sev = if dvs.iter().any(Option::is_some) { Some(severity(file)?) } else { None };
+    let sev = if dvs.iter().any(Option::is_some) {
+        Some(severity(file)?)
+    } else {
+        None
+    };
     let mut out = Vec::new();
     for k in &ks {
         for dv in &dvs {
@@ -256,7 +275,14 @@ pub fn points(file: &AouFile, base: &Cards, req: &Request, t: &Thresholds) -> Re
                 scale = dv / sev.dv_mph;
                 scale_severity(&mut cards, sev, scale, &mut changes);
             }
-            out.push(Point { name: point_name(*k, *dv), k_lb_in: *k, dv_mph: *dv, scale, cards, changes });
+            out.push(Point {
+                name: point_name(*k, *dv),
+                k_lb_in: *k,
+                dv_mph: *dv,
+                scale,
+                cards,
+                changes,
+            });
         }
     }
     Ok(out)
@@ -267,22 +293,43 @@ fn unit_word(u: &str) -> String {
 }
 
 /// Replace the seat-back contacts' F1 by a linear function of `k_lb_in`.
-fn replace_backrest(file: &AouFile, cards: &mut Cards, contacts: &[usize], k_lb_in: f64, changes: &mut Vec<Change>) -> Result<(), RerunError> {
+fn replace_backrest(
+    file: &AouFile,
+    cards: &mut Cards,
+    contacts: &[usize],
+    k_lb_in: f64,
+    changes: &mut Vec<Change>,
+) -> Result<(), RerunError> {
     let conv = Conv::new(&file.header.units);
     let k = k_lb_in / conv.stiffness_to_lb_in;
     let u = &file.header.units;
     let mut made: Vec<(i64, i64)> = Vec::new();
     for &c in contacts {
-        let Some(contact) = cards.plane_contacts.get(c) else { continue };
+        let Some(contact) = cards.plane_contacts.get(c) else {
+            continue;
+        };
         let old = contact.functions[0];
         let new = match made.iter().find(|(o, _)| *o == old) {
             Some((_, n)) => *n,
             None => {
                 let Some(orig) = cards.function(old).cloned() else {
-                    return Err(RerunError::Case(format!("{}: its F1, function {old}, is not in the cards", contact_label(file, c))));
+                    return Err(RerunError::Case(format!(
+                        "{}: its F1, function {old}, is not in the cards",
+                        contact_label(file, c)
+                    )));
                 };
                 let n = free_number(cards)?;
-                let f = linear(&orig, n, k, &format!("LINEAR K={} {}/{}", fmt_num(k), unit_word(&u.mass), unit_word(&u.length)));
+                let f = linear(
+                    &orig,
+                    n,
+                    k,
+                    &format!(
+                        "LINEAR K={} {}/{}",
+                        fmt_num(k),
+                        unit_word(&u.mass),
+                        unit_word(&u.length)
+                    ),
+                );
                 changes.push(Change {
                     card: format!("E function {n}"),
                     field: "new function (the backrest's F1)".into(),
@@ -318,9 +365,9 @@ fn free_number(cards: &Cards) -> Result<i64, RerunError> {
     if above < end {
         return Ok(above);
     }
-    (1..end)
-        .find(|n| !used.contains(n))
-        .ok_or_else(|| RerunError::Case("no free function number below the E-card end marker".into()))
+    (1..end).find(|n| !used.contains(n)).ok_or_else(|| {
+        RerunError::Case("no free function number below the E-card end marker".into())
+    })
 }
 
 /// `k·x` over the range of `orig` (its D0 to its last abscissa), keeping
@@ -340,7 +387,11 @@ fn linear(orig: &ForceFunction, number: i64, k: f64, title: &str) -> ForceFuncti
         title: title.chars().take(20).collect(),
         nti: 0,
         d: [d0, -end, 0.0, 0.0, orig.d[4]],
-        parts: vec![FunctionPart::Table { spans: vec![Span::default(); points.len()], points, span: Span::default() }],
+        parts: vec![FunctionPart::Table {
+            spans: vec![Span::default(); points.len()],
+            points,
+            span: Span::default(),
+        }],
         span: Span::default(),
         d_span: Span::default(),
     }
@@ -355,15 +406,28 @@ fn describe(f: &ForceFunction) -> String {
             .join(" "),
         _ => String::new(),
     };
-    format!("{:?}: D0 {} D1 {} D4 {}, table {pts}", f.title, fmt_num(f.d[0]), fmt_num(f.d[1]), fmt_num(f.d[4]))
+    format!(
+        "{:?}: D0 {} D1 {} D4 {}, table {pts}",
+        f.title,
+        fmt_num(f.d[0]),
+        fmt_num(f.d[1]),
+        fmt_num(f.d[4])
+    )
 }
 
 const SLOTS: [&str; 5] = ["F1", "F2", "F3", "F4", "friction"];
 
-fn rate_terms_off(file: &AouFile, cards: &mut Cards, contacts: &[usize], changes: &mut Vec<Change>) {
+fn rate_terms_off(
+    file: &AouFile,
+    cards: &mut Cards,
+    contacts: &[usize],
+    changes: &mut Vec<Change>,
+) {
     for &c in contacts {
         let label = contact_label(file, c);
-        let Some(pc) = cards.plane_contacts.get_mut(c) else { continue };
+        let Some(pc) = cards.plane_contacts.get_mut(c) else {
+            continue;
+        };
         for (slot, name) in pc.functions.iter_mut().zip(SLOTS).skip(1).take(3) {
             if *slot < 0 {
                 changes.push(Change {
@@ -391,12 +455,25 @@ fn round6(x: f64) -> f64 {
 fn scaled(card: &str, field: &str, old: f64, s: f64, echo: Span, changes: &mut Vec<Change>) -> f64 {
     let new = round6(old * s);
     if new != old {
-        changes.push(Change { card: card.into(), field: field.into(), old: fmt_num(old), new: fmt_num(new), echo });
+        changes.push(Change {
+            card: card.into(),
+            field: field.into(),
+            old: fmt_num(old),
+            new: fmt_num(new),
+            echo,
+        });
     }
     new
 }
 
-fn scale3(card: &str, field: &str, v: &mut [f64; 3], s: f64, echo: Span, changes: &mut Vec<Change>) {
+fn scale3(
+    card: &str,
+    field: &str,
+    v: &mut [f64; 3],
+    s: f64,
+    echo: Span,
+    changes: &mut Vec<Change>,
+) {
     for (x, axis) in v.iter_mut().zip(["x", "y", "z"]) {
         *x = scaled(card, &format!("{field} {axis}"), *x, s, echo, changes);
     }
@@ -407,7 +484,14 @@ fn scale_severity(cards: &mut Cards, sev: &Severity, s: f64, changes: &mut Vec<C
         Target::Table(k) => {
             if let Some(v) = cards.vehicles.get_mut(*k) {
                 for (j, r) in v.pulse.iter_mut().enumerate() {
-                    r.acc_g = scaled("C.3", &format!("deceleration {} (G) at {} ms", j + 1, fmt_num(r.time_ms)), r.acc_g, s, r.span, changes);
+                    r.acc_g = scaled(
+                        "C.3",
+                        &format!("deceleration {} (G) at {} ms", j + 1, fmt_num(r.time_ms)),
+                        r.acc_g,
+                        s,
+                        r.span,
+                        changes,
+                    );
                     r.velocity *= s;
                 }
             }
@@ -422,20 +506,62 @@ fn scale_severity(cards: &mut Cards, sev: &Severity, s: f64, changes: &mut Vec<C
                 v.params.vips = scaled("C.2", "VIPS", v.params.vips, s, v.params.span, changes);
                 if let Some(sp) = &mut v.spline {
                     let card = if sp.ltype == 0 { "C.4" } else { "C.5" };
-                    scale3(card, "initial velocity", &mut sp.initial_velocity, s, sp.span, changes);
+                    scale3(
+                        card,
+                        "initial velocity",
+                        &mut sp.initial_velocity,
+                        s,
+                        sp.span,
+                        changes,
+                    );
                     for (j, p) in sp.points.iter_mut().enumerate() {
-                        let field = if sp.ltype == 2 { "velocity" } else { "linear deceleration (G)" };
-                        scale3(card, &format!("point {} {field}", j + 1), &mut p.linear_decel_g, s, p.span, changes);
+                        let field = if sp.ltype == 2 {
+                            "velocity"
+                        } else {
+                            "linear deceleration (G)"
+                        };
+                        scale3(
+                            card,
+                            &format!("point {} {field}", j + 1),
+                            &mut p.linear_decel_g,
+                            s,
+                            p.span,
+                            changes,
+                        );
                     }
                 }
             }
         }
         Target::Body(segments) => {
-            for p in cards.initial_conditions.positions.iter_mut().filter(|p| segments.contains(&p.segment)) {
-                scale3(&format!("G.2 segment {}", p.segment), "velocity", &mut p.velocity, s, p.span, changes);
+            for p in cards
+                .initial_conditions
+                .positions
+                .iter_mut()
+                .filter(|p| segments.contains(&p.segment))
+            {
+                scale3(
+                    &format!("G.2 segment {}", p.segment),
+                    "velocity",
+                    &mut p.velocity,
+                    s,
+                    p.span,
+                    changes,
+                );
             }
-            for r in cards.initial_conditions.rotations.iter_mut().filter(|r| segments.contains(&r.segment)) {
-                scale3(&format!("G.3 segment {}", r.segment), "angular velocity", &mut r.angular_velocity_deg, s, r.span, changes);
+            for r in cards
+                .initial_conditions
+                .rotations
+                .iter_mut()
+                .filter(|r| segments.contains(&r.segment))
+            {
+                scale3(
+                    &format!("G.3 segment {}", r.segment),
+                    "angular velocity",
+                    &mut r.angular_velocity_deg,
+                    s,
+                    r.span,
+                    changes,
+                );
             }
         }
         Target::None => {}

@@ -15,6 +15,9 @@ pub enum RerunError {
 
 impl RerunError {
     pub fn io(path: &std::path::Path, e: impl std::fmt::Display) -> Self {
-        RerunError::Io { file: path.display().to_string(), message: e.to_string() }
+        RerunError::Io {
+            file: path.display().to_string(),
+            message: e.to_string(),
+        }
     }
 }

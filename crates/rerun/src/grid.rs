@@ -6,8 +6,8 @@
 
 use std::path::Path;
 
-use atb_checks::checks::joint_lumbar_shear::peak_lumbar_shear;
 use atb_checks::checklist::fmt_num;
+use atb_checks::checks::joint_lumbar_shear::peak_lumbar_shear;
 use atb_dynamics::sweep::{contours, ContourLine, SweepCell, SweepSpec};
 use serde::{Deserialize, Serialize};
 
@@ -94,7 +94,9 @@ pub struct GridResult {
 
 impl GridResult {
     pub fn at(&self, k: f64, dv: f64) -> Option<&GridRun> {
-        self.runs.iter().find(|r| r.k_lb_in == Some(k) && r.dv_mph == Some(dv))
+        self.runs
+            .iter()
+            .find(|r| r.k_lb_in == Some(k) && r.dv_mph == Some(dv))
     }
 }
 
@@ -105,7 +107,11 @@ const G_IN_S2: f64 = 386.088;
 pub fn ingest(dir: &Path) -> Result<GridResult, RerunError> {
     let manifest = Manifest::read(dir)?;
     let t = atb_checks::Thresholds::default();
-    let mut runs: Vec<GridRun> = manifest.runs.iter().map(|r| read_run(dir, &manifest, r, &t)).collect();
+    let mut runs: Vec<GridRun> = manifest
+        .runs
+        .iter()
+        .map(|r| read_run(dir, &manifest, r, &t))
+        .collect();
     let mut ks: Vec<f64> = manifest.runs.iter().filter_map(|r| r.k_lb_in).collect();
     ks.sort_by(f64::total_cmp);
     ks.dedup();
@@ -142,7 +148,13 @@ pub fn ingest(dir: &Path) -> Result<GridResult, RerunError> {
     let value = |k: f64, dv: f64, rod: bool| {
         runs.iter()
             .find(|r| r.k_lb_in == Some(k) && r.dv_mph == Some(dv))
-            .and_then(|r| if rod { r.rod_shear_lb } else { r.peak_shear_lb.filter(|_| r.status != RunStatus::Failed) })
+            .and_then(|r| {
+                if rod {
+                    r.rod_shear_lb
+                } else {
+                    r.peak_shear_lb.filter(|_| r.status != RunStatus::Failed)
+                }
+            })
     };
     let mut amplification = Vec::new();
     if let Some(kr) = reference_k {
@@ -152,7 +164,12 @@ pub fn ingest(dir: &Path) -> Result<GridResult, RerunError> {
                     (Some(a), Some(b)) if b > 0.0 => Some(a / b),
                     _ => None,
                 };
-                amplification.push(Amplification { k_lb_in: k, dv_mph: dv, atb: ratio(false), rod: ratio(true) });
+                amplification.push(Amplification {
+                    k_lb_in: k,
+                    dv_mph: dv,
+                    atb: ratio(false),
+                    rod: ratio(true),
+                });
             }
         }
     }
@@ -166,9 +183,16 @@ pub fn ingest(dir: &Path) -> Result<GridResult, RerunError> {
     levels.sort_by(f64::total_cmp);
     levels.dedup();
     let within = |cells: &[SweepCell]| -> Vec<f64> {
-        let lo = cells.iter().map(|c| c.peak_shear).fold(f64::INFINITY, f64::min);
+        let lo = cells
+            .iter()
+            .map(|c| c.peak_shear)
+            .fold(f64::INFINITY, f64::min);
         let hi = cells.iter().map(|c| c.peak_shear).fold(0.0, f64::max);
-        levels.iter().copied().filter(|l| *l > lo && *l < hi).collect()
+        levels
+            .iter()
+            .copied()
+            .filter(|l| *l > lo && *l < hi)
+            .collect()
     };
     let cells = |rod: bool| -> Vec<SweepCell> {
         ks.iter()
@@ -181,7 +205,10 @@ pub fn ingest(dir: &Path) -> Result<GridResult, RerunError> {
         let c = cells(false);
         (contours(&dvs, &ks, &c, &within(&c)), None)
     } else if ks.len() < 2 || dvs.len() < 2 {
-        (vec![], Some("contours need at least two stiffnesses and two Δv values".into()))
+        (
+            vec![],
+            Some("contours need at least two stiffnesses and two Δv values".into()),
+        )
     } else {
         let missing = ks.len() * dvs.len() - cells(false).len();
         (vec![], Some(format!("{missing} grid point(s) have no usable ATB result, so the ATB contours are not drawn")))
@@ -192,11 +219,28 @@ pub fn ingest(dir: &Path) -> Result<GridResult, RerunError> {
     } else {
         vec![]
     };
-    Ok(GridResult { manifest, runs, ks, dvs, reference_k, amplification, levels, contours_atb, contours_rod, contours_atb_absent })
+    Ok(GridResult {
+        manifest,
+        runs,
+        ks,
+        dvs,
+        reference_k,
+        amplification,
+        levels,
+        contours_atb,
+        contours_rod,
+        contours_atb_absent,
+    })
 }
 
 fn cell(k: f64, dv: f64, s: f64) -> SweepCell {
-    SweepCell { k, dv, peak_shear: s, peak_total_contact_force: 0.0, c_max: 0.0 }
+    SweepCell {
+        k,
+        dv,
+        peak_shear: s,
+        peak_total_contact_force: 0.0,
+        c_max: 0.0,
+    }
 }
 
 /// Up to five round levels inside the range of `values`.
@@ -211,9 +255,16 @@ pub fn nice_levels(values: &[f64]) -> Vec<f64> {
         return vec![hi];
     }
     let mag = 10f64.powf(step.log10().floor());
-    let nice = [1.0, 2.0, 2.5, 5.0, 10.0].iter().map(|m| m * mag).find(|s| *s >= step).unwrap_or(10.0 * mag);
+    let nice = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= step)
+        .unwrap_or(10.0 * mag);
     let first = (lo / nice).ceil() * nice;
-    (0..5).map(|i| first + nice * i as f64).filter(|l| *l < hi).collect()
+    (0..5)
+        .map(|i| first + nice * i as f64)
+        .filter(|l| *l < hi)
+        .collect()
 }
 
 fn read_run(dir: &Path, m: &Manifest, run: &Run, t: &atb_checks::Thresholds) -> GridRun {
@@ -237,7 +288,10 @@ fn read_run(dir: &Path, m: &Manifest, run: &Run, t: &atb_checks::Thresholds) -> 
         match outcome {
             Some(o) if o.timed_out => {
                 out.status = RunStatus::Failed;
-                out.note = format!("ATB was stopped after {} s (the time limit) and left no output", fmt_num(o.seconds));
+                out.note = format!(
+                    "ATB was stopped after {} s (the time limit) and left no output",
+                    fmt_num(o.seconds)
+                );
             }
             Some(o) => {
                 out.status = RunStatus::Failed;
@@ -269,8 +323,17 @@ fn read_run(dir: &Path, m: &Manifest, run: &Run, t: &atb_checks::Thresholds) -> 
     let timed_out = outcome.as_ref().is_some_and(|o| o.timed_out);
     if file.cpu.is_none() || timed_out {
         out.status = RunStatus::Failed;
-        let last = file.time_histories.iter().filter_map(|s| s.time_ms.last()).copied().fold(f64::NAN, f64::max);
-        let why = if timed_out { "stopped at the time limit" } else { "no elapsed-CPU page: the run stopped early" };
+        let last = file
+            .time_histories
+            .iter()
+            .filter_map(|s| s.time_ms.last())
+            .copied()
+            .fold(f64::NAN, f64::max);
+        let why = if timed_out {
+            "stopped at the time limit"
+        } else {
+            "no elapsed-CPU page: the run stopped early"
+        };
         out.note = if last.is_finite() {
             format!("{why}; its histories end at {} ms", fmt_num(last))
         } else {
@@ -282,7 +345,14 @@ fn read_run(dir: &Path, m: &Manifest, run: &Run, t: &atb_checks::Thresholds) -> 
         out.note = format!(
             "{} convergence failure(s){}",
             out.convergence_failures,
-            first.map(|c| format!(", the first at {} s on {} ({})", fmt_num(c.time_s), c.segment, file.cite(c.span))).unwrap_or_default()
+            first
+                .map(|c| format!(
+                    ", the first at {} s on {} ({})",
+                    fmt_num(c.time_s),
+                    c.segment,
+                    file.cite(c.span)
+                ))
+                .unwrap_or_default()
         );
     } else {
         out.status = RunStatus::Completed;

@@ -44,7 +44,13 @@ pub use manifest::Manifest;
 pub fn deck_stem(name: &str) -> String {
     let s: String = name
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '_' || c == '-' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
         .take(40)
         .collect();
     if s.is_empty() {
@@ -75,11 +81,23 @@ pub fn write_decks(
     force: bool,
 ) -> Result<Manifest, RerunError> {
     if dir.join(manifest::FILE).exists() && !force {
-        return Err(RerunError::Case(format!("{} already holds a grid; use --force to replace it", dir.display())));
+        return Err(RerunError::Case(format!(
+            "{} already holds a grid; use --force to replace it",
+            dir.display()
+        )));
     }
-    let stem = deck_stem(Path::new(source).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default().as_str());
+    let stem = deck_stem(
+        Path::new(source)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
+            .as_str(),
+    );
     let ext = format.extension().to_ascii_lowercase();
-    let extras = EchoExtras { points: file.time_history_points(), postprocessor: file.postprocessor_controls() };
+    let extras = EchoExtras {
+        points: file.time_history_points(),
+        postprocessor: file.postprocessor_controls(),
+    };
     let (base, defaults) = writable(&file.cards, &extras);
     let points = counterfactual::points(file, &base, req, t)?;
     let original = format!("original/{stem}.{ext}");
@@ -125,11 +143,21 @@ pub fn write_decks(
                 )
             })
             .collect(),
-        severity: if req.dvs_mph.is_empty() { None } else { counterfactual::severity(file).ok() },
-        backrest_lb_in: manifest::CaseBackrest { modeled: lb(bs.modeled), f1_only: lb(bs.f1_only), measured: lb(bs.measured) },
+        severity: if req.dvs_mph.is_empty() {
+            None
+        } else {
+            counterfactual::severity(file).ok()
+        },
+        backrest_lb_in: manifest::CaseBackrest {
+            modeled: lb(bs.modeled),
+            f1_only: lb(bs.f1_only),
+            measured: lb(bs.measured),
+        },
         rod_weights_lb: {
             let to_lb = atb_checks::units::force_n(&u.mass).unwrap_or(LBF_N) / LBF_N;
-            atb_checks::case_model::mass_split(file).0.map(|w| w * to_lb)
+            atb_checks::case_model::mass_split(file)
+                .0
+                .map(|w| w * to_lb)
         },
         rate_terms_off: req.rate_terms_off,
         defaults,

@@ -68,7 +68,10 @@ impl Manifest {
     pub fn read(dir: &Path) -> Result<Manifest, RerunError> {
         let p = dir.join(FILE);
         let text = std::fs::read_to_string(&p).map_err(|e| RerunError::io(&p, e))?;
-        serde_json::from_str(&text).map_err(|e| RerunError::Manifest { file: p.display().to_string(), message: e.to_string() })
+        serde_json::from_str(&text).map_err(|e| RerunError::Manifest {
+            file: p.display().to_string(),
+            message: e.to_string(),
+        })
     }
 
     /// The output a run writes (`dir/stem.aou`).

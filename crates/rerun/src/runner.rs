@@ -95,13 +95,21 @@ pub fn run_all(
             })
             .collect()
     };
-    match rayon::ThreadPoolBuilder::new().num_threads(spec.jobs).build() {
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(spec.jobs)
+        .build()
+    {
         Ok(pool) => pool.install(work),
         Err(_) => work(),
     }
 }
 
-fn run_one(atb: &Path, run_dir: &Path, answers: &str, timeout: Duration) -> Result<RunOutcome, RerunError> {
+fn run_one(
+    atb: &Path,
+    run_dir: &Path,
+    answers: &str,
+    timeout: Duration,
+) -> Result<RunOutcome, RerunError> {
     let console = run_dir.join("atb-console.txt");
     let log = std::fs::File::create(&console).map_err(|e| RerunError::io(&console, e))?;
     let err = log.try_clone().map_err(|e| RerunError::io(&console, e))?;
@@ -130,7 +138,11 @@ fn run_one(atb: &Path, run_dir: &Path, answers: &str, timeout: Duration) -> Resu
             Err(e) => return Err(RerunError::io(atb, e)),
         }
     };
-    let outcome = RunOutcome { exit_code, timed_out, seconds: start.elapsed().as_secs_f64() };
+    let outcome = RunOutcome {
+        exit_code,
+        timed_out,
+        seconds: start.elapsed().as_secs_f64(),
+    };
     let p = run_dir.join(RunOutcome::FILE);
     let json = serde_json::to_string_pretty(&outcome).map_err(|e| RerunError::io(&p, e))?;
     std::fs::write(&p, json).map_err(|e| RerunError::io(&p, e))?;

@@ -33,7 +33,10 @@ pub fn corpus() -> Option<PathBuf> {
     if dir.is_dir() {
         Some(dir)
     } else {
-        eprintln!("NOTICE: ATB corpus not found at {}; corpus tests skipped", dir.display());
+        eprintln!(
+            "NOTICE: ATB corpus not found at {}; corpus tests skipped",
+            dir.display()
+        );
         None
     }
 }
@@ -41,7 +44,9 @@ pub fn corpus() -> Option<PathBuf> {
 /// Every corpus file whose extension is one of `extensions` (any case),
 /// found by walking the folder, sorted.
 pub fn corpus_files(extensions: &[&str]) -> Vec<PathBuf> {
-    let Some(root) = corpus() else { return Vec::new() };
+    let Some(root) = corpus() else {
+        return Vec::new();
+    };
     let mut out = Vec::new();
     let mut dirs = vec![root];
     while let Some(d) = dirs.pop() {

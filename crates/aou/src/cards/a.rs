@@ -78,10 +78,7 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<Header> {
     let between = rest.get(..units_rel).unwrap_or(&[]);
     let (description, description_spans) = if let [_, d1, d2, _, _] = between {
         // Printed layout: blank, comment 1, comment 2, blank, blank.
-        (
-            [d1.text(1, 81), d2.text(1, 81)],
-            [d1.span(), d2.span()],
-        )
+        ([d1.text(1, 81), d2.text(1, 81)], [d1.span(), d2.span()])
     } else {
         let mut d = between.iter().filter(|l| !l.is_blank());
         let (a, b) = (d.next(), d.next());

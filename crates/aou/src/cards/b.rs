@@ -121,25 +121,31 @@ fn b2_row(l: &Line<'_>) -> Option<Segment> {
     let mut not_printed = Vec::new();
     let by_columns = l.bytes.len() >= 125
         && crate::text::trim(l.cols(131, l.bytes.len())).is_empty()
-        && B2_FIELDS.iter().zip(values.iter_mut()).all(|((name, a, b), v)| {
-            let field = l.cols(*a, *b);
-            match crate::fortran::field_real(field) {
-                Ok(x) => {
-                    *v = x;
-                    true
+        && B2_FIELDS
+            .iter()
+            .zip(values.iter_mut())
+            .all(|((name, a, b), v)| {
+                let field = l.cols(*a, *b);
+                match crate::fortran::field_real(field) {
+                    Ok(x) => {
+                        *v = x;
+                        true
+                    }
+                    Err(crate::fortran::NumberError::Overflow(text)) => {
+                        let lead = field
+                            .iter()
+                            .take_while(|c| crate::text::is_space(**c))
+                            .count();
+                        not_printed.push(NotPrinted {
+                            field: (*name).to_string(),
+                            printed: text,
+                            span: l.span().at_column(a + lead + 1),
+                        });
+                        true
+                    }
+                    Err(_) => false,
                 }
-                Err(crate::fortran::NumberError::Overflow(text)) => {
-                    let lead = field.iter().take_while(|c| crate::text::is_space(**c)).count();
-                    not_printed.push(NotPrinted {
-                        field: (*name).to_string(),
-                        printed: text,
-                        span: l.span().at_column(a + lead + 1),
-                    });
-                    true
-                }
-                Err(_) => false,
-            }
-        });
+            });
     if !by_columns {
         // Another layout: blank-separated numbers, all thirteen of them.
         not_printed.clear();

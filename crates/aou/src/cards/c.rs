@@ -87,7 +87,9 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<Vehicle> {
         if block || l.starts_page() || vehicle.notes.len() >= 20 {
             break;
         }
-        vehicle.notes.push((l.span(), l.to_text().trim().to_string()));
+        vehicle
+            .notes
+            .push((l.span(), l.to_text().trim().to_string()));
         cur.advance();
     }
     match cur.peek() {
@@ -351,7 +353,9 @@ pub(crate) fn parse_paths(cur: &mut Cursor<'_>) -> Vec<VehiclePath> {
                 let words: Vec<String> = text.split_whitespace().map(str::to_string).collect();
                 let all_names = !words.is_empty()
                     && words.len() <= 21
-                    && words.iter().all(|w| w.len() <= 4 && w.chars().any(|c| c.is_ascii_alphabetic()));
+                    && words
+                        .iter()
+                        .all(|w| w.len() <= 4 && w.chars().any(|c| c.is_ascii_alphabetic()));
                 if !all_names || !names.is_empty() {
                     break;
                 }

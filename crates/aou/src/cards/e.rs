@@ -230,4 +230,3 @@ fn parse_table(cur: &mut Cursor<'_>, pl: &Line<'_>, what: &str) -> Result<Functi
         span: pl.span(),
     })
 }
-

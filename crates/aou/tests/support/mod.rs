@@ -1,7 +1,6 @@
 //! Where the shared corpus and our fixtures are.
 #![allow(dead_code)]
 
-
 #[allow(unused_imports)]
 pub use atb_testkit::corpus;
 
@@ -14,7 +13,9 @@ pub fn corpus_file(rel: &str) -> Option<Vec<u8>> {
 /// paths relative to the corpus, sorted: found by walking the folder, so a
 /// file added to the corpus is tested without naming it here.
 pub fn corpus_files(ext: &str) -> Vec<String> {
-    let Some(root) = corpus() else { return Vec::new() };
+    let Some(root) = corpus() else {
+        return Vec::new();
+    };
     atb_testkit::corpus_files(&[ext])
         .iter()
         .filter_map(|p| p.strip_prefix(&root).ok())

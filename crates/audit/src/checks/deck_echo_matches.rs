@@ -97,7 +97,10 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
 
 fn difference(d: &Difference, k: u16) -> Finding {
     let tol = if d.tolerance > 0.0 {
-        format!(" (the echo's precision allows ±{})", crate::checklist::fmt_num(d.tolerance))
+        format!(
+            " (the echo's precision allows ±{})",
+            crate::checklist::fmt_num(d.tolerance)
+        )
     } else {
         String::new()
     };
@@ -133,9 +136,15 @@ fn skipped_text(s: &[atb_deck::compare::Skipped]) -> String {
 }
 
 fn first_span(deck: &atb_deck::Deck) -> atb_aou::Span {
-    deck.records.first().map(|r| span_at(r.line)).unwrap_or_default()
+    deck.records
+        .first()
+        .map(|r| span_at(r.line))
+        .unwrap_or_default()
 }
 
 fn span_at(line: u32) -> atb_aou::Span {
-    atb_aou::Span { line, ..Default::default() }
+    atb_aou::Span {
+        line,
+        ..Default::default()
+    }
 }

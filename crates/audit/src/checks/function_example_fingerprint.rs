@@ -38,7 +38,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             ),
         };
         let users = super::function_users(f, g.number);
-        let status = if users.is_empty() { Status::Info } else { status };
+        let status = if users.is_empty() {
+            Status::Info
+        } else {
+            status
+        };
         let mut ev = vec![
             Evidence::text("case function", fname(g), g.span),
             Evidence::text(

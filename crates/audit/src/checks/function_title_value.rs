@@ -127,7 +127,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             Status::Warn
         };
         let summary = if bad.is_empty() {
-            format!("{}: title agrees with the values ({})", fname(g), super::users_text(&users))
+            format!(
+                "{}: title agrees with the values ({})",
+                fname(g),
+                super::users_text(&users)
+            )
         } else if users.is_empty() {
             format!(
                 "{}: {}; not used by this run (no contact, belt or applied-force card names function {})",
@@ -136,7 +140,12 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                 g.number
             )
         } else {
-            format!("{}: {} ({})", fname(g), bad.join("; "), super::users_text(&users))
+            format!(
+                "{}: {} ({})",
+                fname(g),
+                bad.join("; "),
+                super::users_text(&users)
+            )
         };
         item.add(Finding {
             subject: fname(g),
@@ -154,7 +163,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             .filter(|f| f.status != Status::Pass)
             .map(|f| f.summary.clone())
             .collect();
-        let agree = item.findings.iter().filter(|f| f.status == Status::Pass).count();
+        let agree = item
+            .findings
+            .iter()
+            .filter(|f| f.status == Status::Pass)
+            .count();
         let warned = item.findings.iter().any(|f| f.status == Status::Warn);
         if bad.is_empty() {
             format!("{} titles state values; all agree", item.findings.len())

@@ -39,14 +39,21 @@ struct Start {
     evidence: Vec<Evidence>,
 }
 
-fn contact_ellipsoid(f: &AouFile, frames: &InitialFrames, seg: i64, ell: i64) -> Option<PlacedEllipsoid> {
+fn contact_ellipsoid(
+    f: &AouFile,
+    frames: &InitialFrames,
+    seg: i64,
+    ell: i64,
+) -> Option<PlacedEllipsoid> {
     let s = f.segment(seg)?;
     let nseg = f.segments.len() as i64;
     if ell.abs() > nseg {
         // A D.5 additional ellipsoid: semi-axes and offset in the segment's
         // axes; rotated or hyper-ellipsoids are not modelled here.
         let e = f.ellipsoids.iter().find(|e| e.number == ell.abs())?;
-        if e.rotation_deg.iter().any(|a| *a != 0.0) || e.powers.iter().any(|p| *p != 0.0 && *p != 2.0) {
+        if e.rotation_deg.iter().any(|a| *a != 0.0)
+            || e.powers.iter().any(|p| *p != 0.0 && *p != 2.0)
+        {
             return None;
         }
         let mut s2 = s.clone();
@@ -109,21 +116,23 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             Some(p) if !p.deflection.is_empty() => {
                 let d0 = p.deflection.first().copied().unwrap_or(f64::NAN);
                 let f0 = p.normal.first().copied();
-                let next = p
-                    .normal
-                    .get(1)
-                    .map(|x| (*x, p.time(1)));
-                let closes_at = p
-                    .normal
-                    .iter()
-                    .position(|x| *x > 0.0)
-                    .map(|r| p.time(r));
-                ev.insert(0, Evidence::num("printed deflection, first row", d0, len, p.row(0)));
+                let next = p.normal.get(1).map(|x| (*x, p.time(1)));
+                let closes_at = p.normal.iter().position(|x| *x > 0.0).map(|r| p.time(r));
+                ev.insert(
+                    0,
+                    Evidence::num("printed deflection, first row", d0, len, p.row(0)),
+                );
                 if let Some(f0) = f0 {
-                    ev.insert(1, Evidence::num("printed normal force, first row", f0, force, p.row(0)));
+                    ev.insert(
+                        1,
+                        Evidence::num("printed normal force, first row", f0, force, p.row(0)),
+                    );
                 }
                 if let Some((f1, _)) = next {
-                    ev.insert(2, Evidence::num("printed normal force, second row", f1, force, p.row(1)));
+                    ev.insert(
+                        2,
+                        Evidence::num("printed normal force, second row", f1, force, p.row(1)),
+                    );
                 }
                 Start {
                     label,
@@ -164,7 +173,9 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         starts.push(start);
     }
     if starts.is_empty() {
-        item.summary = "no plane contact has a printed first row or an initial geometry to compute it from".into();
+        item.summary =
+            "no plane contact has a printed first row or an initial geometry to compute it from"
+                .into();
         return item;
     }
     let subject = f.bodies.subject();
@@ -174,7 +185,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         .unwrap_or(0.0);
     let mut unsteady: Vec<String> = Vec::new();
     for s in starts.iter().filter(|s| s.deflection > -gap) {
-        let how = if s.printed { "printed" } else { "from the geometry" };
+        let how = if s.printed {
+            "printed"
+        } else {
+            "from the geometry"
+        };
         let mut text = if s.deflection > 0.0 {
             format!(
                 "segment {} {} starts {} {len} inside {} ({how})",
@@ -195,7 +210,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         if let Some(f0) = s.force0.filter(|x| *x != 0.0) {
             text.push_str(&format!(" with {} {force}", fmt_num(f0)));
             if let Some((f1, t1)) = s.next {
-                text.push_str(&format!(", then {} {force} at {} ms", fmt_num(f1), fmt_num(t1)));
+                text.push_str(&format!(
+                    ", then {} {force} at {} ms",
+                    fmt_num(f1),
+                    fmt_num(t1)
+                ));
                 if in_subject(s.segment) && (f1 - f0).abs() > 0.5 * f0.abs().max(1e-9) {
                     unsteady.push(format!(
                         "{} {} ({} → {} {force} in {} ms)",
@@ -227,7 +246,9 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         // The subject's other contacts that close soon after: the other foot.
         let loaded: Vec<&Start> = starts
             .iter()
-            .filter(|s| in_subject(s.segment) && s.deflection > 0.0 && s.force0.is_some_and(|x| x > 0.0))
+            .filter(|s| {
+                in_subject(s.segment) && s.deflection > 0.0 && s.force0.is_some_and(|x| x > 0.0)
+            })
             .collect();
         let clear: Vec<&Start> = starts
             .iter()
@@ -253,7 +274,9 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                 )
             })
             .collect();
-        let feet = |v: &[&Start]| !v.is_empty() && v.iter().all(|s| matches!(s.seg_name.trim(), "RF" | "LF"));
+        let feet = |v: &[&Start]| {
+            !v.is_empty() && v.iter().all(|s| matches!(s.seg_name.trim(), "RF" | "LF"))
+        };
         let drop = if loaded.len() == 1 && feet(&loaded) && feet(&clear) {
             " — the run starts with a drop onto one foot"
         } else {
@@ -289,7 +312,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             .rev()
             .find(|x| x.status == Status::Warn)
             .map(|x| x.summary.clone());
-        let n = item.findings.iter().filter(|x| x.status == Status::Info).count();
+        let n = item
+            .findings
+            .iter()
+            .filter(|x| x.status == Status::Info)
+            .count();
         match worst {
             Some(w) => w,
             None => {

@@ -35,7 +35,12 @@ fn v3(n: &Vector3<f64>) -> String {
 /// The contacting ellipsoid's centre in the inertial frame at t = 0: the
 /// segment's B.2 ellipsoid, or a D.5 additional ellipsoid's offset when the
 /// F.1 card names one.
-fn ellipsoid_center(ctx: &Ctx<'_>, frames: &InitialFrames, seg: i64, ell: i64) -> Option<Point3<f64>> {
+fn ellipsoid_center(
+    ctx: &Ctx<'_>,
+    frames: &InitialFrames,
+    seg: i64,
+    ell: i64,
+) -> Option<Point3<f64>> {
     let f = ctx.file;
     let frame = frames.get(seg)?;
     let nseg = f.segments.len() as i64;
@@ -88,8 +93,17 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
     for p in &f.planes {
         let (n, area) = normal_area(&p.points);
         let mut ev = vec![
-            Evidence::text("normal (P2−P1)×(P3−P1), unit, in the plane's frame", v3(&n), p.span),
-            Evidence::num("area of the parallelogram", area, format!("{u}²"), p.point_spans[0]),
+            Evidence::text(
+                "normal (P2−P1)×(P3−P1), unit, in the plane's frame",
+                v3(&n),
+                p.span,
+            ),
+            Evidence::num(
+                "area of the parallelogram",
+                area,
+                format!("{u}²"),
+                p.point_spans[0],
+            ),
         ];
         let mut status = Status::Pass;
         let mut notes = Vec::new();
@@ -229,11 +243,21 @@ fn group_finding(ctx: &Ctx<'_>, members: &[i64]) -> Finding {
     let mut ev: Vec<Evidence> = members
         .iter()
         .filter_map(|n| f.plane(*n))
-        .map(|p| Evidence::text("identical plane", format!("plane {} {}", p.number, p.name), p.span))
+        .map(|p| {
+            Evidence::text(
+                "identical plane",
+                format!("plane {} {}", p.number, p.name),
+                p.span,
+            )
+        })
         .collect();
     // (contacting segment, frame) → planes of the group it touches.
     let mut uses: BTreeMap<(i64, i64), Vec<(i64, atb_aou::Span)>> = BTreeMap::new();
-    for c in f.plane_contacts.iter().filter(|c| members.contains(&c.plane)) {
+    for c in f
+        .plane_contacts
+        .iter()
+        .filter(|c| members.contains(&c.plane))
+    {
         uses.entry((c.contact_segment, c.attached_segment))
             .or_default()
             .push((c.plane, c.span));
@@ -267,10 +291,24 @@ fn group_finding(ctx: &Ctx<'_>, members: &[i64]) -> Finding {
             ),
         )
     } else {
-        (Status::Fail, format!("identical planes {}: {}", names.join(", "), doubles.join("; ")))
+        (
+            Status::Fail,
+            format!(
+                "identical planes {}: {}",
+                names.join(", "),
+                doubles.join("; ")
+            ),
+        )
     };
     Finding {
-        subject: format!("identical planes {}", members.iter().map(|m| m.to_string()).collect::<Vec<_>>().join(", ")),
+        subject: format!(
+            "identical planes {}",
+            members
+                .iter()
+                .map(|m| m.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
         status,
         summary,
         evidence: ev,

@@ -41,11 +41,19 @@ pub struct HeadSeries<'a> {
 
 impl HeadSeries<'_> {
     pub fn row(&self, k: usize) -> Span {
-        self.series.rows.get(k).copied().unwrap_or(self.series.source.span)
+        self.series
+            .rows
+            .get(k)
+            .copied()
+            .unwrap_or(self.series.source.span)
     }
     /// The print interval, ms (the smallest sample spacing).
     pub fn spacing_ms(&self) -> f64 {
-        let d = self.time_s.windows(2).filter_map(|w| Some((w.get(1)? - w.first()?) * 1000.0)).fold(f64::INFINITY, f64::min);
+        let d = self
+            .time_s
+            .windows(2)
+            .filter_map(|w| Some((w.get(1)? - w.first()?) * 1000.0))
+            .fold(f64::INFINITY, f64::min);
         (d * 1e6).round() / 1e6
     }
 }
@@ -53,9 +61,15 @@ impl HeadSeries<'_> {
 /// Every H.1 point item in unit order (H.1 items run over several units,
 /// three to a unit): (series, item index).
 fn h1_points(f: &AouFile) -> Vec<(&TimeSeries, usize)> {
-    let mut s: Vec<&TimeSeries> = f.time_histories.iter().filter(|s| s.kind == SeriesKind::PointAcceleration).collect();
+    let mut s: Vec<&TimeSeries> = f
+        .time_histories
+        .iter()
+        .filter(|s| s.kind == SeriesKind::PointAcceleration)
+        .collect();
     s.sort_by_key(|x| x.unit);
-    s.into_iter().flat_map(|x| (0..x.items.len()).map(move |i| (x, i))).collect()
+    s.into_iter()
+        .flat_map(|x| (0..x.items.len()).map(move |i| (x, i)))
+        .collect()
 }
 
 /// The H.12 point's series, or the first head point's.
@@ -71,14 +85,23 @@ pub fn head_series(f: &AouFile) -> Option<HeadSeries<'_>> {
         _ => {
             let head = |seg: i64| f.segment(seg.abs()).is_some_and(|s| s.symbol.trim() == "H");
             let (s, i) = *points.iter().find(|(s, i)| matches!(s.items.get(*i), Some(SeriesItem::Point { segment, .. }) if head(*segment)))?;
-            (s, i, "the first H.1 point on the head H (no H.12 card)".to_string(), s.source.span)
+            (
+                s,
+                i,
+                "the first H.1 point on the head H (no H.12 card)".to_string(),
+                s.source.span,
+            )
         }
     };
     let resultant = series.series(item, "Res")?;
     Some(HeadSeries {
         series,
         item,
-        label: series.items.get(item).map(|x| x.label()).unwrap_or_default(),
+        label: series
+            .items
+            .get(item)
+            .map(|x| x.label())
+            .unwrap_or_default(),
         chosen,
         chosen_span: span,
         time_s: time_s(series),
@@ -93,7 +116,11 @@ fn printed_decimals(f: &AouFile, span: Span) -> usize {
         .flat_map(|r| r.lines.iter())
         .find(|(s, _)| *s == span)
         .and_then(|(_, t)| t.split_once('=').map(|x| x.1.to_string()))
-        .and_then(|t| t.split_whitespace().next().map(|w| w.split_once('.').map(|x| x.1.len()).unwrap_or(0)))
+        .and_then(|t| {
+            t.split_whitespace()
+                .next()
+                .map(|w| w.split_once('.').map(|x| x.1.len()).unwrap_or(0))
+        })
         .unwrap_or(4)
 }
 
@@ -119,14 +146,30 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
     };
     let (t, a) = (&h.time_s, h.resultant);
     let dt = h.spacing_ms();
-    let printed = f.injury.iter().find(|r| r.hic().is_some() || r.hsi().is_some());
+    let printed = f
+        .injury
+        .iter()
+        .find(|r| r.hic().is_some() || r.hsi().is_some());
     let atb_hic = printed.and_then(|r| r.hic());
     let atb_hsi = printed.and_then(|r| r.hsi());
     let atb_max = printed.and_then(|r| r.max_resultant());
     let source = format!("unit {} {}", h.series.unit, h.label);
-    item.evidence.push(Evidence::text("head acceleration", format!("{source}: {}", h.chosen), h.chosen_span));
-    item.evidence.push(Evidence::num("print interval", dt, "ms", h.series.source.span));
-    let computed = if printed.is_some() { "" } else { " (computed by atb-audit: the deck has no H.12 card)" };
+    item.evidence.push(Evidence::text(
+        "head acceleration",
+        format!("{source}: {}", h.chosen),
+        h.chosen_span,
+    ));
+    item.evidence.push(Evidence::num(
+        "print interval",
+        dt,
+        "ms",
+        h.series.source.span,
+    ));
+    let computed = if printed.is_some() {
+        ""
+    } else {
+        " (computed by atb-audit: the deck has no H.12 card)"
+    };
     // HIC15, HIC36.
     let h15 = hic(t, a, 0.015);
     let h36 = hic(t, a, 0.036);
@@ -135,12 +178,37 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         item.add(Finding {
             subject: name.into(),
             status: Status::Info,
-            summary: format!("{name} {} over {}, mean {} G{computed}", fmt_num(v.value), window_text(v), fmt_num(v.average)),
+            summary: format!(
+                "{name} {} over {}, mean {} G{computed}",
+                fmt_num(v.value),
+                window_text(v),
+                fmt_num(v.average)
+            ),
             evidence: vec![
-                Evidence::num(format!("{name} (trapezoid over the printed samples)"), v.value, "", h.row(v.i1)),
-                Evidence::num(format!("{name} window start"), v.t1 * 1000.0, "ms", h.row(v.i1)),
-                Evidence::num(format!("{name} window end"), v.t2 * 1000.0, "ms", h.row(v.i2)),
-                Evidence::num(format!("{name} mean resultant over the window"), v.average, "G", h.row(v.i1)),
+                Evidence::num(
+                    format!("{name} (trapezoid over the printed samples)"),
+                    v.value,
+                    "",
+                    h.row(v.i1),
+                ),
+                Evidence::num(
+                    format!("{name} window start"),
+                    v.t1 * 1000.0,
+                    "ms",
+                    h.row(v.i1),
+                ),
+                Evidence::num(
+                    format!("{name} window end"),
+                    v.t2 * 1000.0,
+                    "ms",
+                    h.row(v.i2),
+                ),
+                Evidence::num(
+                    format!("{name} mean resultant over the window"),
+                    v.average,
+                    "G",
+                    h.row(v.i1),
+                ),
             ],
         });
     }
@@ -156,11 +224,21 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             Evidence::num("its window end", p.end_ms, "ms", p.span),
         ];
         if let Some(w) = on_window {
-            ev.push(Evidence::num("HIC over ATB's window from the printed samples", w, "", h.series.source.span));
+            ev.push(Evidence::num(
+                "HIC over ATB's window from the printed samples",
+                w,
+                "",
+                h.series.source.span,
+            ));
         }
         let (status, summary, short) = match ours {
             Some(o) => {
-                ev.push(Evidence::num("HIC from the printed samples", o.value, "", h.row(o.i1)));
+                ev.push(Evidence::num(
+                    "HIC from the printed samples",
+                    o.value,
+                    "",
+                    h.row(o.i1),
+                ));
                 let rel = o.value / p.value - 1.0;
                 let overlap = o.t1 * 1000.0 < p.end_ms && o.t2 * 1000.0 > p.start_ms;
                 let status = if !overlap || rel.abs() > HIC_FAIL {
@@ -206,17 +284,36 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                     short,
                 )
             }
-            None => (Status::Fail, "ATB printed a HIC but the printed head acceleration gives none".to_string(), "ATB printed a HIC the samples do not give".to_string()),
+            None => (
+                Status::Fail,
+                "ATB printed a HIC but the printed head acceleration gives none".to_string(),
+                "ATB printed a HIC the samples do not give".to_string(),
+            ),
         };
         lead.push(short);
-        item.add(Finding { subject: "HIC against ATB's postprocessor".into(), status, summary, evidence: ev });
+        item.add(Finding {
+            subject: "HIC against ATB's postprocessor".into(),
+            status,
+            summary,
+            evidence: ev,
+        });
     }
     // HSI.
     let hsi = gadd(t, a);
-    let mut ev = vec![Evidence::num("HSI ∫a^2.5 dt (trapezoid over the printed samples)", hsi, "", h.series.source.span)];
+    let mut ev = vec![Evidence::num(
+        "HSI ∫a^2.5 dt (trapezoid over the printed samples)",
+        hsi,
+        "",
+        h.series.source.span,
+    )];
     let (status, summary) = match atb_hsi {
         Some((v, span)) => {
-            ev.push(Evidence::num("HSI printed by ATB's postprocessor", v, "", span));
+            ev.push(Evidence::num(
+                "HSI printed by ATB's postprocessor",
+                v,
+                "",
+                span,
+            ));
             let tol = 0.5 * 10f64.powi(-(printed_decimals(f, span) as i32));
             let d = hsi - v;
             let status = if d.abs() <= tol + 1e-12 {
@@ -230,33 +327,69 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
                 "HSI {} from the printed samples, ATB printed {}{}",
                 fmt_num(hsi),
                 fmt_num(v),
-                if status == Status::Pass { " (equal to print precision)".to_string() } else { format!(" ({} beyond print precision)", fmt_pct(d / v * 100.0)) }
+                if status == Status::Pass {
+                    " (equal to print precision)".to_string()
+                } else {
+                    format!(" ({} beyond print precision)", fmt_pct(d / v * 100.0))
+                }
             );
             (status, s)
         }
         None => (Status::Info, format!("HSI {}{computed}", fmt_num(hsi))),
     };
     lead.push(summary.clone());
-    item.add(Finding { subject: "HSI".into(), status, summary, evidence: ev });
+    item.add(Finding {
+        subject: "HSI".into(),
+        status,
+        summary,
+        evidence: ev,
+    });
     // Peak resultant and the 3 ms clip.
     if let Some((k, pk)) = peak(a) {
         let tk = t.get(k).copied().unwrap_or(f64::NAN) * 1000.0;
-        let mut ev = vec![Evidence::num("peak resultant", pk, "G", h.row(k)), Evidence::num("time of the peak", tk, "ms", h.row(k))];
+        let mut ev = vec![
+            Evidence::num("peak resultant", pk, "G", h.row(k)),
+            Evidence::num("time of the peak", tk, "ms", h.row(k)),
+        ];
         let mut s = format!("peak resultant {} G at {} ms", fmt_num(pk), fmt_num(tk));
         let mut status = Status::Info;
         if let Some((g, tm, span)) = atb_max {
-            ev.push(Evidence::num("maximum head resultant printed by ATB", g, "G", span));
+            ev.push(Evidence::num(
+                "maximum head resultant printed by ATB",
+                g,
+                "G",
+                span,
+            ));
             ev.push(Evidence::num("its time", tm, "ms", span));
             let same = (g - pk).abs() <= 0.0005 + 1e-12;
-            s.push_str(&format!("; ATB printed {} G at {} ms{}", fmt_num(g), fmt_num(tm), if same { " (equal to print precision)" } else { "" }));
+            s.push_str(&format!(
+                "; ATB printed {} G at {} ms{}",
+                fmt_num(g),
+                fmt_num(tm),
+                if same {
+                    " (equal to print precision)"
+                } else {
+                    ""
+                }
+            ));
             status = if same { Status::Pass } else { Status::Info };
         }
         if let Some(c3) = clip(t, a, 0.003) {
-            ev.push(Evidence::num("3 ms clip (the level exceeded for 3 ms in total)", c3, "G", h.series.source.span));
+            ev.push(Evidence::num(
+                "3 ms clip (the level exceeded for 3 ms in total)",
+                c3,
+                "G",
+                h.series.source.span,
+            ));
             s.push_str(&format!("; 3 ms clip {} G", fmt_num(c3)));
         }
         lead.push(s.clone());
-        item.add(Finding { subject: "peak resultant and 3 ms clip".into(), status, summary: s, evidence: ev });
+        item.add(Finding {
+            subject: "peak resultant and 3 ms clip".into(),
+            status,
+            summary: s,
+            evidence: ev,
+        });
     }
     item.add(Finding {
         subject: "sampling".into(),
@@ -269,13 +402,27 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         evidence: vec![],
     });
     let hic_text = match (&h15, &h36) {
-        (Some(a15), Some(a36)) => format!("HIC15 {} over {}, HIC36 {} over {}", fmt_num(a15.value), window_text(a15), fmt_num(a36.value), window_text(a36)),
+        (Some(a15), Some(a36)) => format!(
+            "HIC15 {} over {}, HIC36 {} over {}",
+            fmt_num(a15.value),
+            window_text(a15),
+            fmt_num(a36.value),
+            window_text(a36)
+        ),
         _ => "no HIC (no positive acceleration)".into(),
     };
     item.summary = if atb_hic.is_some() || atb_hsi.is_some() {
-        format!("from the printed {} ms samples against ATB's postprocessor: {}", fmt_num(dt), lead.join("; "))
+        format!(
+            "from the printed {} ms samples against ATB's postprocessor: {}",
+            fmt_num(dt),
+            lead.join("; ")
+        )
     } else {
-        format!("computed by atb-audit from the printed {} ms samples (no H.12 card): {hic_text}; {}", fmt_num(dt), lead.join("; "))
+        format!(
+            "computed by atb-audit from the printed {} ms samples (no H.12 card): {hic_text}; {}",
+            fmt_num(dt),
+            lead.join("; ")
+        )
     };
     item
 }

@@ -107,7 +107,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         doubtful += usize::from(fd.status == Status::Warn);
         item.add(fd);
     }
-    item.status = item.findings.iter().map(|x| x.status).fold(base, Status::max);
+    item.status = item
+        .findings
+        .iter()
+        .map(|x| x.status)
+        .fold(base, Status::max);
     item.summary = format!(
         "{} convergence failures from {} to {} {tu}, first on {} ({}); most on {}",
         cf.len(),
@@ -149,26 +153,64 @@ fn peaks(f: &AouFile) -> Vec<Peak> {
     for s in &f.time_histories {
         for (i, item) in s.items.iter().enumerate() {
             let (names, segments, label): (&[&str], Vec<i64>, String) = match (s.kind, item) {
-                (SeriesKind::PlaneContact, SeriesItem::PlaneContact { panel, panel_name, segment, segment_name, contact, .. }) => {
+                (
+                    SeriesKind::PlaneContact,
+                    SeriesItem::PlaneContact {
+                        panel,
+                        panel_name,
+                        segment,
+                        segment_name,
+                        contact,
+                        ..
+                    },
+                ) => {
                     let mut segs = vec![*segment];
                     if let Some(c) = contact.and_then(|k| f.plane_contacts.get(k)) {
                         segs.push(c.attached_segment);
                     }
-                    (&["Normal Force"], segs, format!("plane {panel} {panel_name} vs {segment_name}"))
+                    (
+                        &["Normal Force"],
+                        segs,
+                        format!("plane {panel} {panel_name} vs {segment_name}"),
+                    )
                 }
-                (SeriesKind::JointForce, SeriesItem::JointForce { name, joint: Some(j), .. }) => {
-                    let segs = f.joint(*j).map(|jt| vec![jt.parent, jt.child]).unwrap_or_default();
-                    (&["Force X", "Force Y", "Force Z"], segs, format!("joint {j} {name}"))
+                (
+                    SeriesKind::JointForce,
+                    SeriesItem::JointForce {
+                        name,
+                        joint: Some(j),
+                        ..
+                    },
+                ) => {
+                    let segs = f
+                        .joint(*j)
+                        .map(|jt| vec![jt.parent, jt.child])
+                        .unwrap_or_default();
+                    (
+                        &["Force X", "Force Y", "Force Z"],
+                        segs,
+                        format!("joint {j} {name}"),
+                    )
                 }
                 _ => continue,
             };
             for n in names {
                 let Some(v) = s.series(i, n) else { continue };
-                let Some((r, x)) = v.iter().enumerate().max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())) else { continue };
+                let Some((r, x)) = v
+                    .iter()
+                    .enumerate()
+                    .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+                else {
+                    continue;
+                };
                 if *x == 0.0 {
                     continue;
                 }
-                let unit = s.column(i, n).and_then(|c| s.columns.get(c)).map(|c| c.unit.clone()).unwrap_or_default();
+                let unit = s
+                    .column(i, n)
+                    .and_then(|c| s.columns.get(c))
+                    .map(|c| c.unit.clone())
+                    .unwrap_or_default();
                 out.push(Peak {
                     label: format!("{label}: {}", n.to_lowercase()),
                     value: *x,
@@ -200,7 +242,12 @@ fn neighbourhood(f: &AouFile, segs: &[i64]) -> Vec<i64> {
 }
 
 fn failure_segment(f: &AouFile, c: &atb_aou::ConvergenceFailure) -> Option<i64> {
-    c.segment_index.or_else(|| f.segments.iter().find(|s| s.symbol == c.segment.trim()).map(|s| s.index))
+    c.segment_index.or_else(|| {
+        f.segments
+            .iter()
+            .find(|s| s.symbol == c.segment.trim())
+            .map(|s| s.index)
+    })
 }
 
 fn peak_finding(f: &AouFile, p: &Peak, ms: f64) -> Finding {
@@ -213,28 +260,57 @@ fn peak_finding(f: &AouFile, p: &Peak, ms: f64) -> Finding {
         .iter()
         .filter(|c| failure_segment(f, c).is_some_and(|s| near.contains(&s)))
         .min_by(|a, b| dist(a).total_cmp(&dist(b)));
-    let mut ev = vec![Evidence::num(format!("peak of {}", p.label), p.value, &p.unit, p.span), Evidence::num("time of the peak", p.time_ms, "ms", p.span)];
-    let mut notes = vec![format!("peak {} {} at {} ms", fmt_num(p.value), p.unit, fmt_num(p.time_ms))];
+    let mut ev = vec![
+        Evidence::num(format!("peak of {}", p.label), p.value, &p.unit, p.span),
+        Evidence::num("time of the peak", p.time_ms, "ms", p.span),
+    ];
+    let mut notes = vec![format!(
+        "peak {} {} at {} ms",
+        fmt_num(p.value),
+        p.unit,
+        fmt_num(p.time_ms)
+    )];
     if let Some(c) = nearest {
         ev.push(Evidence::text(
             "nearest failure in time",
-            format!("{} {} at {} {tu} ({} ms from the peak)", c.segment, c.quantity, fmt_num(c.time_s), fmt_num(dist(c))),
+            format!(
+                "{} {} at {} {tu} ({} ms from the peak)",
+                c.segment,
+                c.quantity,
+                fmt_num(c.time_s),
+                fmt_num(dist(c))
+            ),
             c.span,
         ));
-        notes.push(format!("nearest failure {} ms away ({} {})", fmt_num(dist(c)), c.segment, c.quantity));
+        notes.push(format!(
+            "nearest failure {} ms away ({} {})",
+            fmt_num(dist(c)),
+            c.segment,
+            c.quantity
+        ));
     }
     let status = match nearest_here {
         Some(c) => {
             ev.push(Evidence::text(
                 "nearest failure on the same or an adjacent segment",
-                format!("{} {} at {} {tu} ({} ms from the peak)", c.segment, c.quantity, fmt_num(c.time_s), fmt_num(dist(c))),
+                format!(
+                    "{} {} at {} {tu} ({} ms from the peak)",
+                    c.segment,
+                    c.quantity,
+                    fmt_num(c.time_s),
+                    fmt_num(dist(c))
+                ),
                 c.span,
             ));
             if dist(c) <= NEAR_MS {
                 notes.push(format!("a failure on {} {} ms from it: the peak rests on a step the integrator did not accept", c.segment, fmt_num(dist(c))));
                 Status::Warn
             } else {
-                notes.push(format!("the nearest on its segments ({}) is {} ms away", c.segment, fmt_num(dist(c))));
+                notes.push(format!(
+                    "the nearest on its segments ({}) is {} ms away",
+                    c.segment,
+                    fmt_num(dist(c))
+                ));
                 Status::Info
             }
         }
@@ -243,5 +319,10 @@ fn peak_finding(f: &AouFile, p: &Peak, ms: f64) -> Finding {
             Status::Info
         }
     };
-    Finding { subject: p.label.clone(), status, summary: notes.join("; "), evidence: ev }
+    Finding {
+        subject: p.label.clone(),
+        status,
+        summary: notes.join("; "),
+        evidence: ev,
+    }
 }

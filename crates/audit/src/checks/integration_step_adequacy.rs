@@ -44,12 +44,33 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
          them. The stiffest branch counts: the loading tangent in the reached range, the combined law \
          at its rates, and the unloading branch ATB builds from R and G.",
     );
-    item.evidence.push(Evidence::num("HMAX (card A.4)", h.hmax, &u.time, h.integration_span));
-    item.evidence.push(Evidence::num("H0 (card A.4)", h.h0, &u.time, h.integration_span));
-    item.evidence.push(Evidence::num("HMIN (card A.4)", h.hmin, &u.time, h.integration_span));
-    item.evidence.push(Evidence::num("print interval DT (card A.4)", h.dt, &u.time, h.integration_span));
+    item.evidence.push(Evidence::num(
+        "HMAX (card A.4)",
+        h.hmax,
+        &u.time,
+        h.integration_span,
+    ));
+    item.evidence.push(Evidence::num(
+        "H0 (card A.4)",
+        h.h0,
+        &u.time,
+        h.integration_span,
+    ));
+    item.evidence.push(Evidence::num(
+        "HMIN (card A.4)",
+        h.hmin,
+        &u.time,
+        h.integration_span,
+    ));
+    item.evidence.push(Evidence::num(
+        "print interval DT (card A.4)",
+        h.dt,
+        &u.time,
+        h.integration_span,
+    ));
     if !(h.hmax > 0.0) || !(h.g > 0.0) {
-        item.summary = "card A.4 gives no HMAX (or A.3 no G), so the step cannot be compared".into();
+        item.summary =
+            "card A.4 gives no HMAX (or A.3 no G), so the step cannot be compared".into();
         return item;
     }
     let mut rows: Vec<(f64, bool, Finding)> = Vec::new();
@@ -93,7 +114,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
     for (_, _, fd) in rows {
         item.add(fd);
     }
-    let skipped = if never > 0 { format!("; {never} printed contact(s) never closed") } else { String::new() };
+    let skipped = if never > 0 {
+        format!("; {never} printed contact(s) never closed")
+    } else {
+        String::new()
+    };
     item.summary = match worst {
         None => format!("no contact closes{skipped}"),
         Some((ratio, who)) => {
@@ -148,16 +173,29 @@ fn contact(
         [a, b, ..] => a.0 * b.0 / (a.0 + b.0),
     };
     let mut ev = Vec::new();
-    for (s, (mass, sp)) in sides.iter().filter(|s| body_mass(f, **s).is_some()).zip(&masses) {
+    for (s, (mass, sp)) in sides
+        .iter()
+        .filter(|s| body_mass(f, **s).is_some())
+        .zip(&masses)
+    {
         ev.push(Evidence::num(
-            format!("segment {} {} weight", s, f.segment_name(*s).unwrap_or_default()),
+            format!(
+                "segment {} {} weight",
+                s,
+                f.segment_name(*s).unwrap_or_default()
+            ),
             mass * h.g,
             &u.mass,
             *sp,
         ));
     }
     if masses.len() > 1 {
-        ev.push(Evidence::num("reduced mass of the two segments", m, format!("{}·{}²/{}", u.mass, u.time, u.length), span));
+        ev.push(Evidence::num(
+            "reduced mass of the two segments",
+            m,
+            format!("{}·{}²/{}", u.mass, u.time, u.length),
+            span,
+        ));
     }
     // The reached deflection: the printed maximum, else the default range.
     let default_reach = ctx.t.stiffness_default_range_in / ctx.conv.length_to_in;
@@ -166,14 +204,25 @@ fn contact(
         _ => (default_reach, span, true),
     };
     ev.push(Evidence::num(
-        if assumed { "deflection range assumed (no printed history)" } else { "largest printed deflection" },
+        if assumed {
+            "deflection range assumed (no printed history)"
+        } else {
+            "largest printed deflection"
+        },
         reach,
         &u.length,
         reach_span,
     ));
-    let rates: Vec<f64> = ctx.t.rates_in_s.iter().map(|r| r / ctx.conv.velocity_to_in_s).collect();
+    let rates: Vec<f64> = ctx
+        .t
+        .rates_in_s
+        .iter()
+        .map(|r| r / ctx.conv.velocity_to_in_s)
+        .collect();
     let combined = law(f, functions);
-    let spike = (functions[1] > 0).then(|| f.function(functions[1])).flatten();
+    let spike = (functions[1] > 0)
+        .then(|| f.function(functions[1]))
+        .flatten();
     let load = |c: f64, r: f64| -> f64 {
         match &combined {
             Some(l) => l.force(c, r),
@@ -189,24 +238,59 @@ fn contact(
         return None;
     }
     let t_load = period(m, k_load);
-    ev.push(Evidence::num("stiffest loading tangent in the range", k_load, &stiff_u, super::span_near(f1, at)));
-    ev.push(Evidence::num("period of the loading branch 2π√(m/k)", t_load, &u.time, f1.span));
+    ev.push(Evidence::num(
+        "stiffest loading tangent in the range",
+        k_load,
+        &stiff_u,
+        super::span_near(f1, at),
+    ));
+    ev.push(Evidence::num(
+        "period of the loading branch 2π√(m/k)",
+        t_load,
+        &u.time,
+        f1.span,
+    ));
     let mut worst = (t_load, "loading");
     // The unloading branch with a positive R function (FORMAT.md §3.7).
     if let Some((k_un, r, g)) = unloading_tangent(f, f1, functions, reach) {
         let t_un = period(m, k_un);
         let rf = f.function(functions[2]).map(|x| x.span).unwrap_or(span);
         ev.push(Evidence::num("R at the reached deflection", r, "", rf));
-        ev.push(Evidence::num("G at the reached deflection", g, "", f.function(functions[3]).map(|x| x.span).unwrap_or(span)));
-        ev.push(Evidence::num("unloading branch tangent at the reached deflection", k_un, &stiff_u, rf));
-        ev.push(Evidence::num("period of the unloading branch", t_un, &u.time, rf));
+        ev.push(Evidence::num(
+            "G at the reached deflection",
+            g,
+            "",
+            f.function(functions[3]).map(|x| x.span).unwrap_or(span),
+        ));
+        ev.push(Evidence::num(
+            "unloading branch tangent at the reached deflection",
+            k_un,
+            &stiff_u,
+            rf,
+        ));
+        ev.push(Evidence::num(
+            "period of the unloading branch",
+            t_un,
+            &u.time,
+            rf,
+        ));
         if t_un < worst.0 {
             worst = (t_un, "unloading");
         }
     }
     let ratio = h.hmax / worst.0;
-    ev.push(Evidence::num("HMAX / shortest period", ratio, "", h.integration_span));
-    ev.push(Evidence::num("print interval DT / shortest period", h.dt / worst.0, "", h.integration_span));
+    ev.push(Evidence::num(
+        "HMAX / shortest period",
+        ratio,
+        "",
+        h.integration_span,
+    ));
+    ev.push(Evidence::num(
+        "print interval DT / shortest period",
+        h.dt / worst.0,
+        "",
+        h.integration_span,
+    ));
     let mut status = if ratio > FAIL_RATIO {
         Status::Fail
     } else if ratio > WARN_RATIO {
@@ -230,15 +314,28 @@ fn contact(
             notes.push(format!("no printed history to show it closes: if it closes over the first {} {}, this fails", fmt_num(reach), u.length));
             status = Status::Warn;
         } else {
-            notes.push(format!("no printed history: assumed to close over the first {} {}", fmt_num(reach), u.length));
+            notes.push(format!(
+                "no printed history: assumed to close over the first {} {}",
+                fmt_num(reach),
+                u.length
+            ));
         }
     }
     if let Some(p) = printed {
         let pulses = pulses(p);
-        let thin: Vec<&Pulse> = pulses.iter().filter(|q| q.samples < MIN_PULSE_SAMPLES).collect();
+        let thin: Vec<&Pulse> = pulses
+            .iter()
+            .filter(|q| q.samples < MIN_PULSE_SAMPLES)
+            .collect();
         for q in &pulses {
             ev.push(Evidence::num(
-                format!("printed samples of the pulse {}–{} ms (peak {} {})", fmt_num(q.start_ms), fmt_num(q.end_ms), fmt_num(q.peak), u.mass),
+                format!(
+                    "printed samples of the pulse {}–{} ms (peak {} {})",
+                    fmt_num(q.start_ms),
+                    fmt_num(q.end_ms),
+                    fmt_num(q.peak),
+                    u.mass
+                ),
                 q.samples as f64,
                 "",
                 q.span,
@@ -256,10 +353,22 @@ fn contact(
             ));
         } else if !pulses.is_empty() {
             let fewest = pulses.iter().map(|q| q.samples).min().unwrap_or(0);
-            notes.push(format!("{} printed pulse(s), the shortest with {fewest} samples", pulses.len()));
+            notes.push(format!(
+                "{} printed pulse(s), the shortest with {fewest} samples",
+                pulses.len()
+            ));
         }
     }
-    Some((ratio, assumed, Finding { subject: label.to_string(), status, summary: notes.join("; "), evidence: ev }))
+    Some((
+        ratio,
+        assumed,
+        Finding {
+            subject: label.to_string(),
+            status,
+            summary: notes.join("; "),
+            evidence: ev,
+        },
+    ))
 }
 
 fn period(m: f64, k: f64) -> f64 {
@@ -267,7 +376,11 @@ fn period(m: f64, k: f64) -> f64 {
 }
 
 fn max_deflection(p: &PrintedPlaneContact<'_>) -> Option<(f64, Span)> {
-    let (r, d) = p.deflection.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1))?;
+    let (r, d) = p
+        .deflection
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))?;
     Some((*d, p.row(r)))
 }
 
@@ -285,7 +398,12 @@ fn abscissae(f: &ForceFunction) -> Vec<f64> {
 
 /// The largest slope of `force(·, rate)` over (0, reach], for each rate,
 /// and the deflection where it is.
-fn max_tangent(reach: f64, knots: &[f64], rates: &[f64], force: impl Fn(f64, f64) -> f64) -> (f64, f64) {
+fn max_tangent(
+    reach: f64,
+    knots: &[f64],
+    rates: &[f64],
+    force: impl Fn(f64, f64) -> f64,
+) -> (f64, f64) {
     let mut xs: Vec<f64> = (1..=400).map(|i| reach * i as f64 / 400.0).collect();
     xs.extend(knots.iter().copied().filter(|x| *x > 0.0 && *x <= reach));
     xs.push(1e-9 * reach.max(1.0));
@@ -294,7 +412,9 @@ fn max_tangent(reach: f64, knots: &[f64], rates: &[f64], force: impl Fn(f64, f64
     let mut best = (0.0, 0.0);
     for r in rates {
         for w in xs.windows(2) {
-            let (Some(a), Some(b)) = (w.first(), w.get(1)) else { continue };
+            let (Some(a), Some(b)) = (w.first(), w.get(1)) else {
+                continue;
+            };
             let s = (force(*b, *r) - force(*a, *r)) / (b - a);
             if s.is_finite() && s > best.0 {
                 best = (s, (a + b) / 2.0);
@@ -307,13 +427,22 @@ fn max_tangent(reach: f64, knots: &[f64], rates: &[f64], force: impl Fn(f64, f64
 /// The unloading quadratic ATB builds when loading stops at `c`: its
 /// steepest slope, with R and G (None without a positive R function or for
 /// R = 1).
-fn unloading_tangent(f: &AouFile, f1: &ForceFunction, functions: &[i64; 5], c: f64) -> Option<(f64, f64, f64)> {
+fn unloading_tangent(
+    f: &AouFile,
+    f1: &ForceFunction,
+    functions: &[i64; 5],
+    c: f64,
+) -> Option<(f64, f64, f64)> {
     let rf = f.function(functions[2]).filter(|_| functions[2] > 0)?;
     let r = rf.eval(c);
     if (r - 1.0).abs() < 1e-12 {
         return None;
     }
-    let g = f.function(functions[3]).filter(|_| functions[3] > 0).map(|x| x.eval(c)).unwrap_or(0.0);
+    let g = f
+        .function(functions[3])
+        .filter(|_| functions[3] > 0)
+        .map(|x| x.eval(c))
+        .unwrap_or(0.0);
     let d0 = f1.d[0];
     let dg = d0 + g * (c - d0);
     let dx = c - dg;
@@ -354,7 +483,13 @@ fn pulses(p: &PrintedPlaneContact<'_>) -> Vec<Pulse> {
     let mut cur: Option<Pulse> = None;
     for (r, v) in p.normal.iter().enumerate() {
         if *v != 0.0 {
-            let q = cur.get_or_insert(Pulse { start_ms: p.time(r), end_ms: p.time(r), samples: 0, peak: 0.0, span: p.row(r) });
+            let q = cur.get_or_insert(Pulse {
+                start_ms: p.time(r),
+                end_ms: p.time(r),
+                samples: 0,
+                peak: 0.0,
+                span: p.row(r),
+            });
             q.end_ms = p.time(r);
             q.samples += 1;
             if v.abs() > q.peak.abs() {

@@ -31,7 +31,11 @@ pub struct LumbarShear {
 #[derive(Debug, Clone, PartialEq)]
 pub enum NoShear {
     NoJoint,
-    NotPrinted { joint: i64, symbol: String, span: atb_aou::Span },
+    NotPrinted {
+        joint: i64,
+        symbol: String,
+        span: atb_aou::Span,
+    },
 }
 
 impl std::fmt::Display for NoShear {
@@ -48,7 +52,10 @@ impl std::fmt::Display for NoShear {
 
 /// The lumbar joint (`lumbar_joint` of the config, else the joint from LT
 /// to CT) and the peak of its printed A-P force.
-pub fn peak_lumbar_shear(f: &atb_aou::AouFile, t: &crate::Thresholds) -> Result<LumbarShear, NoShear> {
+pub fn peak_lumbar_shear(
+    f: &atb_aou::AouFile,
+    t: &crate::Thresholds,
+) -> Result<LumbarShear, NoShear> {
     let joint = match t.lumbar_joint {
         Some(j) => f.joint(j),
         None => f.joints.iter().find(|j| {
@@ -56,20 +63,30 @@ pub fn peak_lumbar_shear(f: &atb_aou::AouFile, t: &crate::Thresholds) -> Result<
                 && f.segment(j.child).is_some_and(|s| s.symbol == "CT")
         }),
     };
-    let Some(j) = joint else { return Err(NoShear::NoJoint) };
-    let not_printed = || NoShear::NotPrinted { joint: j.index, symbol: j.symbol.clone(), span: j.span };
+    let Some(j) = joint else {
+        return Err(NoShear::NoJoint);
+    };
+    let not_printed = || NoShear::NotPrinted {
+        joint: j.index,
+        symbol: j.symbol.clone(),
+        span: j.span,
+    };
     let series = f.time_histories.iter().find(|s| {
         s.kind == SeriesKind::JointForce
             && s.items.iter().any(
                 |i| matches!(i, SeriesItem::JointForce { joint: Some(k), .. } if *k == j.index),
             )
     });
-    let Some(s) = series else { return Err(not_printed()) };
+    let Some(s) = series else {
+        return Err(not_printed());
+    };
     let reference = match s.items.first() {
         Some(SeriesItem::JointForce { reference, .. }) => reference.clone(),
         _ => String::new(),
     };
-    let Some(x) = s.series(0, "Force X") else { return Err(not_printed()) };
+    let Some(x) = s.series(0, "Force X") else {
+        return Err(not_printed());
+    };
     let (k, v) =
         x.iter().enumerate().fold(
             (0, 0.0f64),
@@ -80,7 +97,11 @@ pub fn peak_lumbar_shear(f: &atb_aou::AouFile, t: &crate::Thresholds) -> Result<
         joint_symbol: j.symbol.clone(),
         joint_span: j.span,
         value: v,
-        unit: s.columns.first().map(|c| c.unit.clone()).unwrap_or_default(),
+        unit: s
+            .columns
+            .first()
+            .map(|c| c.unit.clone())
+            .unwrap_or_default(),
         time_ms: s.time_ms.get(k).copied().unwrap_or(f64::NAN),
         span: s.rows.get(k).copied().unwrap_or(s.source.span),
         reference,
@@ -101,8 +122,17 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
     let p = match peak_lumbar_shear(f, ctx.t) {
         Ok(p) => p,
         Err(why) => {
-            if let NoShear::NotPrinted { joint, symbol, span } = &why {
-                item.evidence.push(Evidence::text("joint", format!("joint {joint} {symbol}"), *span));
+            if let NoShear::NotPrinted {
+                joint,
+                symbol,
+                span,
+            } = &why
+            {
+                item.evidence.push(Evidence::text(
+                    "joint",
+                    format!("joint {joint} {symbol}"),
+                    *span,
+                ));
             }
             item.summary = why.to_string();
             return item;
@@ -111,13 +141,26 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
     if let Some(j) = f.joint(p.joint) {
         item.evidence.push(Evidence::text(
             "joint",
-            format!("joint {} {} joins segment {} to {}", j.index, j.symbol, j.parent, j.child),
+            format!(
+                "joint {} {} joins segment {} to {}",
+                j.index, j.symbol, j.parent, j.child
+            ),
             j.span,
         ));
     }
-    item.evidence.push(Evidence::num("peak A-P (x) joint force", p.value, &p.unit, p.span));
-    item.evidence.push(Evidence::num("time of the peak", p.time_ms, "ms", p.span));
-    item.evidence.push(Evidence::text("reference frame", p.reference.as_str(), p.table_span));
+    item.evidence.push(Evidence::num(
+        "peak A-P (x) joint force",
+        p.value,
+        &p.unit,
+        p.span,
+    ));
+    item.evidence
+        .push(Evidence::num("time of the peak", p.time_ms, "ms", p.span));
+    item.evidence.push(Evidence::text(
+        "reference frame",
+        p.reference.as_str(),
+        p.table_span,
+    ));
     item.status = Status::Info;
     item.summary = format!(
         "peak A-P force {} {} at {} ms in the {} frame (unit {}, printed ×100)",

@@ -79,7 +79,10 @@ pub fn contacts<'a>(ctx: &Ctx<'a>) -> Vec<ContactView<'a>> {
             never_closed: printed_plane_contact(f, k)
                 .filter(|p| p.never_closed())
                 .map(|p| {
-                    let span = p.closest_approach().map(|c| c.2).unwrap_or(p.series.source.span);
+                    let span = p
+                        .closest_approach()
+                        .map(|c| c.2)
+                        .unwrap_or(p.series.source.span);
                     (p.never_closed_text(&f.header.units.length), span)
                 }),
             f1: f.function(c.functions[0]).filter(|_| c.functions[0] > 0),
@@ -117,7 +120,11 @@ pub struct PrintedPlaneContact<'a> {
 impl PrintedPlaneContact<'_> {
     /// Span of row `r` (the series' first page when out of range).
     pub fn row(&self, r: usize) -> Span {
-        self.series.rows.get(r).copied().unwrap_or(self.series.source.span)
+        self.series
+            .rows
+            .get(r)
+            .copied()
+            .unwrap_or(self.series.source.span)
     }
     pub fn time(&self, r: usize) -> f64 {
         self.series.time_ms.get(r).copied().unwrap_or(f64::NAN)
@@ -136,14 +143,13 @@ impl PrintedPlaneContact<'_> {
     /// its time (ms) and row.
     pub fn closest_approach(&self) -> Option<(f64, f64, Span)> {
         // The first row of the largest deflection (ties keep the earliest).
-        let (r, d) = self
-            .deflection
-            .iter()
-            .enumerate()
-            .fold(None, |best: Option<(usize, &f64)>, (k, d)| match best {
+        let (r, d) = self.deflection.iter().enumerate().fold(
+            None,
+            |best: Option<(usize, &f64)>, (k, d)| match best {
                 Some((_, b)) if *d <= *b => best,
                 _ => Some((k, d)),
-            })?;
+            },
+        )?;
         Some((-d, self.time(r), self.row(r)))
     }
 
@@ -164,9 +170,14 @@ impl PrintedPlaneContact<'_> {
 pub fn printed_plane_contact(f: &AouFile, k: usize) -> Option<PrintedPlaneContact<'_>> {
     for s in &f.time_histories {
         for (i, item) in s.items.iter().enumerate() {
-            if let SeriesItem::PlaneContact { contact: Some(c), .. } = item {
+            if let SeriesItem::PlaneContact {
+                contact: Some(c), ..
+            } = item
+            {
                 if *c == k {
-                    if let (Some(d), Some(n)) = (s.series(i, "Deflection"), s.series(i, "Normal Force")) {
+                    if let (Some(d), Some(n)) =
+                        (s.series(i, "Deflection"), s.series(i, "Normal Force"))
+                    {
                         return Some(PrintedPlaneContact {
                             series: s,
                             item: i,
@@ -204,7 +215,13 @@ pub struct FunctionUse {
 /// contacts (slots 1–5), harness belts, applied forces. A function no card
 /// names is never evaluated by the run.
 pub fn function_users(f: &AouFile, n: i64) -> Vec<FunctionUse> {
-    const SLOT: [&str; 5] = ["F1/force-deflection", "spike or F2", "R or F3", "G or F4", "friction"];
+    const SLOT: [&str; 5] = [
+        "F1/force-deflection",
+        "spike or F2",
+        "R or F3",
+        "G or F4",
+        "friction",
+    ];
     let mut out = Vec::new();
     for c in &f.plane_contacts {
         for (k, m) in c.functions.iter().enumerate() {

@@ -37,10 +37,11 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
          up to the end of the run. A fall has no Δv: the subject's initial conditions drive it.",
     );
     let d = case_kind::delivery(ctx.file, &ctx.conv);
-    item.evidence.extend(d.evidence.iter().cloned().map(|mut e| {
-        e.label = format!("delivery: {}", e.label);
-        e
-    }));
+    item.evidence
+        .extend(d.evidence.iter().cloned().map(|mut e| {
+            e.label = format!("delivery: {}", e.label);
+            e
+        }));
     let mut lead: Option<String> = None;
     for (i, v) in ctx.file.vehicles.iter().enumerate() {
         let delivering = d.vehicle == Some(i);
@@ -208,7 +209,12 @@ fn table(
 ) -> (Finding, Option<(f64, Span)>) {
     let f = ctx.file;
     let u = &f.header.units;
-    let RunUnits { vel_unit, ms, g, t_end } = RunUnits::of(f);
+    let RunUnits {
+        vel_unit,
+        ms,
+        g,
+        t_end,
+    } = RunUnits::of(f);
     let acc: Vec<f64> = v.pulse.iter().map(|r| r.acc_g).collect();
     let t0 = v.pulse.first().map(|r| r.time_ms / ms).unwrap_or(0.0);
     let h = v
@@ -250,7 +256,8 @@ fn table(
         }
         _ => 0.0,
     };
-    let mut ev = vec![
+    let mut ev =
+        vec![
         Evidence::num("G (card A.3)", g, format!("{}/{}²", u.length, u.time), f.header.units_span),
         Evidence::num("end of the run NSTEPS·DT", t_end * ms, "ms", f.header.integration_span),
         Evidence::num("table points", v.pulse.len() as f64, "", v.params.span),
@@ -298,7 +305,10 @@ fn table(
         fmt_2(trap.abs() * to_mph),
         fmt_num(peak),
     )];
-    notes.push(format!("{direction}, pulse duration {} ms", fmt_num(duration)));
+    notes.push(format!(
+        "{direction}, pulse duration {} ms",
+        fmt_num(duration)
+    ));
     let mut status = Status::Info;
     // ATB's printed velocity at every printed row within the run.
     if let (Some(first), Some(last)) = (in_run.first(), last_row) {
@@ -313,7 +323,12 @@ fn table(
         }
         let dur = (last.time_ms - first.time_ms) / ms;
         let tol = 5e-5 + 0.005 * g * dur.max(h);
-        ev.push(Evidence::num("printed velocity, first row", first.velocity, &vel_unit, first.span));
+        ev.push(Evidence::num(
+            "printed velocity, first row",
+            first.velocity,
+            &vel_unit,
+            first.span,
+        ));
         ev.push(Evidence::num(
             "printed velocity, last row within the run",
             last.velocity,
@@ -326,14 +341,22 @@ fn table(
             &vel_unit,
             worst.1,
         ));
-        ev.push(Evidence::num("print-precision tolerance", tol, &vel_unit, last.span));
+        ev.push(Evidence::num(
+            "print-precision tolerance",
+            tol,
+            &vel_unit,
+            last.span,
+        ));
         if worst.0 <= tol {
             status = Status::Pass;
-            notes.insert(1, format!(
-                "ATB's printed velocity agrees ({} {vel_unit} at {} ms)",
-                fmt_num(last.velocity),
-                fmt_num(last.time_ms)
-            ));
+            notes.insert(
+                1,
+                format!(
+                    "ATB's printed velocity agrees ({} {vel_unit} at {} ms)",
+                    fmt_num(last.velocity),
+                    fmt_num(last.time_ms)
+                ),
+            );
         } else {
             status = Status::Fail;
             notes.push(format!(
@@ -380,7 +403,9 @@ fn half_sine(
 ) -> (Finding, Option<(f64, Span)>) {
     let f = ctx.file;
     let u = &f.header.units;
-    let RunUnits { vel_unit, t_end, .. } = RunUnits::of(f);
+    let RunUnits {
+        vel_unit, t_end, ..
+    } = RunUnits::of(f);
     let p = &v.params;
     // a = −AX·(VIPS·ω/2)·sin(ωt), t clamped to VTIME: within the run the
     // vehicle loses VIPS·(1 − cos(ω·min(T, VTIME)))/2.
@@ -394,7 +419,12 @@ fn half_sine(
     let ev = vec![
         Evidence::num("VIPS (card C.2)", p.vips, &vel_unit, p.span),
         Evidence::num("VTIME (card C.2)", p.vtime, &u.time, p.span),
-        Evidence::num("end of the run NSTEPS·DT", t_end, &u.time, f.header.integration_span),
+        Evidence::num(
+            "end of the run NSTEPS·DT",
+            t_end,
+            &u.time,
+            f.header.integration_span,
+        ),
         Evidence::num("|Δv| within the run", dv, &vel_unit, p.span),
     ];
     let mut summary = format!(
@@ -449,7 +479,12 @@ fn history(
     delivering: bool,
 ) -> (Finding, Option<(f64, Span)>) {
     let f = ctx.file;
-    let RunUnits { vel_unit, ms, g, t_end } = RunUnits::of(f);
+    let RunUnits {
+        vel_unit,
+        ms,
+        g,
+        t_end,
+    } = RunUnits::of(f);
     let t_end_ms = t_end * ms;
     let (Some(first), Some((v_end, end_span))) =
         (v.linear_history.first(), velocity_at(v, g, ms, t_end_ms))
@@ -477,7 +512,12 @@ fn history(
         .map(|r| (norm(r.acceleration), r.span))
         .fold((0.0, first.span), |b, x| if x.0 > b.0 { x } else { b });
     let mut ev = vec![
-        Evidence::num("end of the run NSTEPS·DT", t_end_ms, "ms", f.header.integration_span),
+        Evidence::num(
+            "end of the run NSTEPS·DT",
+            t_end_ms,
+            "ms",
+            f.header.integration_span,
+        ),
         Evidence::num("vehicle speed at t = 0", s0, &vel_unit, first.span),
         Evidence::num(
             "vehicle speed at t = 0",
@@ -485,25 +525,52 @@ fn history(
             "mph",
             first.span,
         ),
-        Evidence::num("vehicle speed at the end of the run", norm(v_end), &vel_unit, end_span),
+        Evidence::num(
+            "vehicle speed at the end of the run",
+            norm(v_end),
+            &vel_unit,
+            end_span,
+        ),
         Evidence::num("vehicle's own |Δv| within the run", dv, &vel_unit, end_span),
-        Evidence::num("peak resultant deceleration within the run", peak.0, "G", peak.1),
+        Evidence::num(
+            "peak resultant deceleration within the run",
+            peak.0,
+            "G",
+            peak.1,
+        ),
     ];
     let mut status = Status::Info;
     let mut notes = Vec::new();
     if s0 > 1e-9 {
-        notes.push(format!("starts at {}", speed_text(s0, &vel_unit, &ctx.conv)));
+        notes.push(format!(
+            "starts at {}",
+            speed_text(s0, &vel_unit, &ctx.conv)
+        ));
     } else {
         notes.push("starts at rest".into());
     }
     // First contact: the first non-zero printed force of a contact it carries.
     let vsegs = &f.vehicle_segments;
-    let seg = vsegs.vehicles.iter().find(|x| x.vehicle == i).map(|x| x.segment);
+    let seg = vsegs
+        .vehicles
+        .iter()
+        .find(|x| x.vehicle == i)
+        .map(|x| x.segment);
     let carried = seg.map(|s| carried_by(f, s)).unwrap_or_default();
     if let Some((tc, label, span)) = first_contact(f, &carried.plane_contacts) {
         if let Some((vc, _)) = velocity_at(v, g, ms, tc) {
-            ev.push(Evidence::num("first contact (first non-zero printed force)", tc, "ms", span));
-            ev.push(Evidence::num("vehicle speed at first contact", norm(vc), &vel_unit, span));
+            ev.push(Evidence::num(
+                "first contact (first non-zero printed force)",
+                tc,
+                "ms",
+                span,
+            ));
+            ev.push(Evidence::num(
+                "vehicle speed at first contact",
+                norm(vc),
+                &vel_unit,
+                span,
+            ));
             notes.push(format!(
                 "{} at first contact ({label}, {} ms)",
                 speed_text(norm(vc), &vel_unit, &ctx.conv),
@@ -511,7 +578,10 @@ fn history(
             ));
         }
     } else if delivering {
-        notes.push("no contact force it carries is printed, so the time of first contact is not known".into());
+        notes.push(
+            "no contact force it carries is printed, so the time of first contact is not known"
+                .into(),
+        );
     }
     if dv > 1e-9 || s0 > 1e-9 {
         notes.push(format!(
@@ -640,7 +710,12 @@ fn claim(ctx: &Ctx<'_>, dv: f64, span: Span) -> Option<Finding> {
             rel * 100.0
         ),
         evidence: vec![
-            Evidence::num("claimed Δv (--claimed-dv)", claim * MPH_PER_M_S, "mph", span),
+            Evidence::num(
+                "claimed Δv (--claimed-dv)",
+                claim * MPH_PER_M_S,
+                "mph",
+                span,
+            ),
             Evidence::num("simulated Δv", dv_m_s * MPH_PER_M_S, "mph", span),
             Evidence::num("simulated Δv relative to the claim", rel * 100.0, "%", span),
         ],

@@ -35,10 +35,7 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             item.add(Finding {
                 subject,
                 status: Status::NotApplicable,
-                summary: format!(
-                    "{}; nothing to reconstruct",
-                    p.never_closed_text(len_u)
-                ),
+                summary: format!("{}; nothing to reconstruct", p.never_closed_text(len_u)),
                 evidence: vec![
                     Evidence::text("F.1 card", format!("functions {:?}", c.functions), c.span),
                     Evidence::num("printed rows", p.deflection.len() as f64, "", src),
@@ -130,7 +127,10 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
         ));
         ev.push(Evidence::text("ISO/TS 18571 grade", rating.grade, src));
         ev.push(Evidence::num(
-            format!("ISO/TS 18571 rating over all {} printed rows (for reference)", pc.printed.len()),
+            format!(
+                "ISO/TS 18571 rating over all {} printed rows (for reference)",
+                pc.printed.len()
+            ),
             r.rating_all_rows.overall,
             "",
             src,

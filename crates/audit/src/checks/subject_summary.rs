@@ -120,7 +120,10 @@ fn body_finding(ctx: &Ctx<'_>, b: &ArticulatedBody, is_subject: bool) -> Finding
         }
     }
     if let Some(v) = b.prescribed_by_vehicle {
-        notes.push(format!("its motion is prescribed by C-card group {}", v + 1));
+        notes.push(format!(
+            "its motion is prescribed by C-card group {}",
+            v + 1
+        ));
     }
     if is_subject {
         notes.push("the subject".into());
@@ -159,7 +162,11 @@ fn subject_finding(ctx: &Ctx<'_>, b: &ArticulatedBody) -> Finding {
     let to_lb = units.force_to_lbf().unwrap_or(1.0);
     let to_in = units.length_to_in().unwrap_or(1.0);
     let mut ev = vec![
-        Evidence::text("subject", format!("{} ({})", b.name, f.bodies.subject_reason), b.span),
+        Evidence::text(
+            "subject",
+            format!("{} ({})", b.name, f.bodies.subject_reason),
+            b.span,
+        ),
         Evidence::num(
             "weight of the 15 standard segments",
             h.weight,
@@ -182,8 +189,17 @@ fn subject_finding(ctx: &Ctx<'_>, b: &ArticulatedBody) -> Finding {
                 desc_span,
             ));
             ev.push(Evidence::num("stated weight", sw, "lb", desc_span));
-            ev.push(Evidence::num("model − stated", rel * 100.0, "%", first_span));
-            let s = if rel.abs() <= tol_w { Status::Pass } else { Status::Warn };
+            ev.push(Evidence::num(
+                "model − stated",
+                rel * 100.0,
+                "%",
+                first_span,
+            ));
+            let s = if rel.abs() <= tol_w {
+                Status::Pass
+            } else {
+                Status::Warn
+            };
             status = status.max(s).max(Status::Pass);
             parts.push(format!(
                 "{} lb against the stated {} ({})",
@@ -192,7 +208,10 @@ fn subject_finding(ctx: &Ctx<'_>, b: &ArticulatedBody) -> Finding {
                 crate::checklist::fmt_pct(rel * 100.0)
             ));
         }
-        None => parts.push(format!("{} lb; the description states no weight", fmt_num(w_lb))),
+        None => parts.push(format!(
+            "{} lb; the description states no weight",
+            fmt_num(w_lb)
+        )),
     }
     let stature_span = h
         .segments
@@ -217,8 +236,17 @@ fn subject_finding(ctx: &Ctx<'_>, b: &ArticulatedBody) -> Finding {
                     desc_span,
                 ));
                 ev.push(Evidence::num("stated height", sh, "in", desc_span));
-                ev.push(Evidence::num("model − stated height", rel * 100.0, "%", stature_span));
-                let s = if rel.abs() <= tol_h { Status::Pass } else { Status::Warn };
+                ev.push(Evidence::num(
+                    "model − stated height",
+                    rel * 100.0,
+                    "%",
+                    stature_span,
+                ));
+                let s = if rel.abs() <= tol_h {
+                    Status::Pass
+                } else {
+                    Status::Warn
+                };
                 status = status.max(s).max(Status::Pass);
                 parts.push(format!(
                     "stature {} in against the stated {} ({})",

@@ -41,7 +41,10 @@ pub fn read(src: &mut dyn Source) -> Result<(Header, Vec<ExtraCard>)> {
         program_line: String::new(),
         program_span: Default::default(),
         date: at(&date, 0).s().trim().to_string(),
-        description: [at(&d1, 0).s().trim_end().to_string(), at(&d2, 0).s().trim_end().to_string()],
+        description: [
+            at(&d1, 0).s().trim_end().to_string(),
+            at(&d2, 0).s().trim_end().to_string(),
+        ],
         description_spans: [span0(&d1), span0(&d2)],
         units: Units {
             length: at(&u, 0).s().trim().to_string(),
@@ -89,9 +92,20 @@ pub fn write(sink: &mut dyn Sink, h: &Header) {
     sink.write(
         "A.4",
         "2I4, 4F8.0",
-        &[i(h.ndint), i(h.nsteps), r(h.dt), r(h.h0), r(h.hmax), r(h.hmin)],
+        &[
+            i(h.ndint),
+            i(h.nsteps),
+            r(h.dt),
+            r(h.h0),
+            r(h.hmax),
+            r(h.hmin),
+        ],
     );
     let mut nprt = h.nprt.clone();
     nprt.resize(36, 0);
-    sink.write("A.5", "36I2", &nprt.iter().map(|v| i(*v)).collect::<Vec<_>>());
+    sink.write(
+        "A.5",
+        "36I2",
+        &nprt.iter().map(|v| i(*v)).collect::<Vec<_>>(),
+    );
 }

@@ -72,15 +72,27 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
             pin: at(&a, 2).i(),
             location_parent: f3(&a, 3),
             location_child: f3(&a, 6),
-            axes_parent: JointAxes { ids: some(ids(0)), angles_deg: f3(&b, 0) },
-            axes_child: JointAxes { ids: some(ids(3)), angles_deg: f3(&b, 3) },
+            axes_parent: JointAxes {
+                ids: some(ids(0)),
+                angles_deg: f3(&b, 0),
+            },
+            axes_child: JointAxes {
+                ids: some(ids(3)),
+                angles_deg: f3(&b, 3),
+            },
             ieuler: at(&a, 9).i(),
             unlock: [at(&a, 10).f(), at(&a, 11).f()],
             euler_axes_deg: f3(&b, 6),
             span: span0(&a),
         });
     }
-    let symbol = |cards: &Cards, j: usize| cards.joints.get(j).map(|x| x.symbol.clone()).unwrap_or_default();
+    let symbol = |cards: &Cards, j: usize| {
+        cards
+            .joints
+            .get(j)
+            .map(|x| x.symbol.clone())
+            .unwrap_or_default()
+    };
     for j in 0..njnt {
         let v = src.read("B.4.a", B4, 10)?;
         let c = |o: usize| SpringCoefficients {
@@ -121,7 +133,11 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
         let v = src.read("B.6", B6, 12)?;
         cards.convergence_inputs.push(ConvergenceInput {
             segment: k as i64 + 1,
-            symbol: cards.segments.get(k).map(|x| x.symbol.clone()).unwrap_or_default(),
+            symbol: cards
+                .segments
+                .get(k)
+                .map(|x| x.symbol.clone())
+                .unwrap_or_default(),
             values: [f3(&v, 0), f3(&v, 3), f3(&v, 6), f3(&v, 9)],
             span: span0(&v),
         });
@@ -140,10 +156,19 @@ pub fn write(sink: &mut dyn Sink, cards: &Cards) {
     sink.write(
         "B.1",
         "2I6, 8X, A20, I5",
-        &[i(cards.segments.len() as i64), i(cards.joints.len() as i64), s(&b1.title), i(b1.nfbod)],
+        &[
+            i(cards.segments.len() as i64),
+            i(cards.joints.len() as i64),
+            s(&b1.title),
+            i(b1.nfbod),
+        ],
     );
     for g in &cards.segments {
-        let lpmi = if g.lpmi == 1 || g.principal_axes_deg.iter().any(|a| *a != 0.0) { 1 } else { 0 };
+        let lpmi = if g.lpmi == 1 || g.principal_axes_deg.iter().any(|a| *a != 0.0) {
+            1
+        } else {
+            0
+        };
         let mut v = vec![s(&format!("{:<4}", g.symbol)), r(g.weight)];
         v.extend(rs(&g.moments));
         v.extend(rs(&g.semiaxes));

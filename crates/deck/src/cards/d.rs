@@ -8,7 +8,9 @@
 use atb_model::d::{AdditionalEllipsoid, AppliedForce, ContactCounts, SpringDamper, Symmetry};
 use atb_model::{Cards, Plane};
 
-use super::{at, f3, i, r, read_array, rs, s, span0, take_by_label, write_array, write_extra, Result};
+use super::{
+    at, f3, i, r, read_array, rs, s, span0, take_by_label, write_array, write_extra, Result,
+};
 use crate::sink::Sink;
 use crate::source::Source;
 
@@ -132,18 +134,29 @@ pub fn write(sink: &mut dyn Sink, cards: &Cards) {
         cards.ellipsoids.len() as i64,
         c.nq,
         cards.spring_dampers.len() as i64,
-        if cards.harness.is_some() { c.nhrnss.max(1) } else { 0 },
+        if cards.harness.is_some() {
+            c.nhrnss.max(1)
+        } else {
+            0
+        },
         c.nwindf,
         c.njntfold,
         cards.applied_forces.len() as i64,
         c.nwater,
         c.nextcd,
     ];
-    sink.write("D.1.a", D1, &counts.iter().map(|x| i(*x)).collect::<Vec<_>>());
+    sink.write(
+        "D.1.a",
+        D1,
+        &counts.iter().map(|x| i(*x)).collect::<Vec<_>>(),
+    );
     for p in &cards.planes {
         sink.write("D.2.a", "I4, 4X, A20", &[i(p.number), s(&p.name)]);
         for (k, q) in p.points.iter().enumerate() {
-            let card = ["D.2.b", "D.2.c", "D.2.d"].get(k).copied().unwrap_or("D.2.d");
+            let card = ["D.2.b", "D.2.c", "D.2.d"]
+                .get(k)
+                .copied()
+                .unwrap_or("D.2.d");
             sink.write(card, "3F12.0", &rs(q));
         }
     }
@@ -165,7 +178,13 @@ pub fn write(sink: &mut dyn Sink, cards: &Cards) {
         let mut v = vec![i(d.segment_m), i(d.segment_n)];
         v.extend(rs(&d.point_m));
         v.extend(rs(&d.point_n));
-        v.extend(rs(&[d.d0, d.spring[0], d.spring[1], d.damping[0], d.damping[1]]));
+        v.extend(rs(&[
+            d.d0,
+            d.spring[0],
+            d.spring[1],
+            d.damping[0],
+            d.damping[1],
+        ]));
         sink.write("D.8", D8, &v);
     }
     for a in &cards.applied_forces {

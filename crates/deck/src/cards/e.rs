@@ -22,10 +22,19 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
             return Ok(());
         }
         let d = src.read("E.2", "6F12.0", 5)?;
-        let dv = [at(&d, 0).f(), at(&d, 1).f(), at(&d, 2).f(), at(&d, 3).f(), at(&d, 4).f()];
+        let dv = [
+            at(&d, 0).f(),
+            at(&d, 1).f(),
+            at(&d, 2).f(),
+            at(&d, 3).f(),
+            at(&d, 4).f(),
+        ];
         let mut parts = Vec::new();
         if dv[1] == 0.0 {
-            parts.push(FunctionPart::Constant { value: dv[2], span: span0(&d) });
+            parts.push(FunctionPart::Constant {
+                value: dv[2],
+                span: span0(&d),
+            });
         } else {
             for sel in [dv[1], dv[2]] {
                 if sel > 0.0 {
@@ -34,14 +43,21 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
                     for (k, x) in a.iter_mut().enumerate() {
                         *x = at(&c, k).f();
                     }
-                    parts.push(FunctionPart::Polynomial { coefficients: a, span: span0(&c) });
+                    parts.push(FunctionPart::Polynomial {
+                        coefficients: a,
+                        span: span0(&c),
+                    });
                 } else if sel < 0.0 {
                     let n = src.read("E.4.a", "12I6", 1)?;
                     let npi = at(&n, 0).i().max(0) as usize;
                     let t = src.read("E.4.b", "6F12.0", npi.saturating_mul(2))?;
                     let points = t.chunks(2).map(|p| [at(p, 0).f(), at(p, 1).f()]).collect();
                     let spans = t.chunks(2).map(span0).collect();
-                    parts.push(FunctionPart::Table { points, spans, span: span0(&n) });
+                    parts.push(FunctionPart::Table {
+                        points,
+                        spans,
+                        span: span0(&n),
+                    });
                 }
             }
         }
@@ -66,7 +82,9 @@ pub fn write(sink: &mut dyn Sink, cards: &Cards) {
         }
         for p in &f.parts {
             match p {
-                FunctionPart::Polynomial { coefficients, .. } => sink.write("E.3", "6F12.0", &rs(coefficients)),
+                FunctionPart::Polynomial { coefficients, .. } => {
+                    sink.write("E.3", "6F12.0", &rs(coefficients))
+                }
                 FunctionPart::Table { points, .. } => {
                     sink.write("E.4.a", "12I6", &[i(points.len() as i64)]);
                     let v: Vec<_> = points.iter().flat_map(|p| [r(p[0]), r(p[1])]).collect();

@@ -27,10 +27,19 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
     src.skip_comments();
     let npl = cards.planes.len();
     let per_plane = read_array(src, "F.1.a", npl)?;
-    let total: i64 = per_plane.iter().map(|v| v.i().max(0)).fold(0, i64::saturating_add);
+    let total: i64 = per_plane
+        .iter()
+        .map(|v| v.i().max(0))
+        .fold(0, i64::saturating_add);
     for _ in 0..total {
         let v = src.read("F.1.b", F1B, 11)?;
-        let fs = [at(&v, 4).i(), at(&v, 5).i(), at(&v, 6).i(), at(&v, 7).i(), at(&v, 8).i()];
+        let fs = [
+            at(&v, 4).i(),
+            at(&v, 5).i(),
+            at(&v, 6).i(),
+            at(&v, 7).i(),
+            at(&v, 8).i(),
+        ];
         cards.plane_contacts.push(PlaneContact {
             plane: at(&v, 0).i(),
             attached_segment: at(&v, 1).i(),
@@ -49,10 +58,19 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
     src.skip_comments();
     let nseg = cards.segments.len();
     let per_seg = read_array(src, "F.3.a", nseg)?;
-    let total: i64 = per_seg.iter().map(|v| v.i().max(0)).fold(0, i64::saturating_add);
+    let total: i64 = per_seg
+        .iter()
+        .map(|v| v.i().max(0))
+        .fold(0, i64::saturating_add);
     for _ in 0..total {
         let v = src.read("F.3.b", F3B, 10)?;
-        let fs = [at(&v, 4).i(), at(&v, 5).i(), at(&v, 6).i(), at(&v, 7).i(), at(&v, 8).i()];
+        let fs = [
+            at(&v, 4).i(),
+            at(&v, 5).i(),
+            at(&v, 6).i(),
+            at(&v, 7).i(),
+            at(&v, 8).i(),
+        ];
         cards.segment_contacts.push(SegmentContact {
             segment: at(&v, 0).i(),
             ellipsoid: at(&v, 1).i(),
@@ -74,7 +92,12 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
     for prefix in ["F.5", "F.6", "F.7"] {
         take_by_label(src, prefix, "F.4", cards)?;
     }
-    let nh = cards.contact_counts.as_ref().map(|c| c.nhrnss).unwrap_or(0).max(0) as usize;
+    let nh = cards
+        .contact_counts
+        .as_ref()
+        .map(|c| c.nhrnss)
+        .unwrap_or(0)
+        .max(0) as usize;
     if nh > 0 {
         read_harness(src, cards, nh)?;
     }
@@ -118,7 +141,14 @@ fn read_harness(src: &mut dyn Source, cards: &mut Cards, nh: usize) -> Result<()
                 let q = src.read("F.8.e", "6F12.0", 6)?;
                 // The echo's row: K KS KE NT NPD NDR and five functions (NT
                 // is computed by ATB; the deck has none).
-                let mut row = vec![k, at(&p, 0).i(), at(&p, 1).i(), 0, at(&p, 2).i(), at(&p, 3).i()];
+                let mut row = vec![
+                    k,
+                    at(&p, 0).i(),
+                    at(&p, 1).i(),
+                    0,
+                    at(&p, 2).i(),
+                    at(&p, 3).i(),
+                ];
                 row.extend((4..9).map(|j| at(&p, j).i()));
                 belt.points.push(row);
                 let base = [at(&p, 9).f(), at(&p, 10).f(), at(&p, 11).f()];
@@ -149,7 +179,12 @@ pub fn write(sink: &mut dyn Sink, cards: &Cards) {
     // Grouped by plane, in plane order, as F.1.a counts them.
     for p in &cards.planes {
         for c in cards.plane_contacts.iter().filter(|c| c.plane == p.number) {
-            let mut v = vec![i(c.plane), i(c.attached_segment), i(c.contact_segment), i(c.ellipsoid)];
+            let mut v = vec![
+                i(c.plane),
+                i(c.attached_segment),
+                i(c.contact_segment),
+                i(c.ellipsoid),
+            ];
             v.extend(c.functions.iter().map(|x| i(*x)));
             v.extend([i(c.option), i(c.output)]);
             sink.write("F.1.b", F1B, &v);
@@ -159,14 +194,22 @@ pub fn write(sink: &mut dyn Sink, cards: &Cards) {
     let nseg = cards.segments.len();
     let mut per_seg = vec![0i64; nseg];
     for c in &cards.segment_contacts {
-        if let Some(n) = usize::try_from(c.segment - 1).ok().and_then(|k| per_seg.get_mut(k)) {
+        if let Some(n) = usize::try_from(c.segment - 1)
+            .ok()
+            .and_then(|k| per_seg.get_mut(k))
+        {
             *n += 1;
         }
     }
     write_array(sink, "F.3.a", &per_seg);
     for seg in 1..=nseg as i64 {
         for c in cards.segment_contacts.iter().filter(|c| c.segment == seg) {
-            let mut v = vec![i(c.segment), i(c.ellipsoid), i(c.contact_segment), i(c.other_ellipsoid)];
+            let mut v = vec![
+                i(c.segment),
+                i(c.ellipsoid),
+                i(c.contact_segment),
+                i(c.other_ellipsoid),
+            ];
             v.extend(c.functions.iter().map(|x| i(*x)));
             v.push(i(c.output));
             sink.write("F.3.b", F3B, &v);
@@ -197,7 +240,11 @@ pub fn write(sink: &mut dyn Sink, cards: &Cards) {
                 let f = |j: usize| refs.get(j).copied().unwrap_or(0.0);
                 p.extend(rs(&[f(1), f(2), f(3)]));
                 sink.write("F.8.d", "9I4, 3F12.0", &p);
-                sink.write("F.8.e", "6F12.0", &rs(&[f(7), f(8), f(9), f(10), f(11), f(12)]));
+                sink.write(
+                    "F.8.e",
+                    "6F12.0",
+                    &rs(&[f(7), f(8), f(9), f(10), f(11), f(12)]),
+                );
             }
         }
     }

@@ -17,7 +17,13 @@ const G3: &str = "6F10.0, 4I3";
 /// Reference segments: segment 1 and every segment after a null joint.
 pub fn reference_segments(cards: &Cards) -> Vec<i64> {
     let mut r = vec![1];
-    r.extend(cards.joints.iter().filter(|j| j.parent == 0).map(|j| j.child));
+    r.extend(
+        cards
+            .joints
+            .iter()
+            .filter(|j| j.parent == 0)
+            .map(|j| j.child),
+    );
     r.retain(|k| *k <= cards.segments.len() as i64);
     r
 }
@@ -46,7 +52,10 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
     src.skip_comments();
     for k in &refs {
         let v = src.read("G.2", G2, 8)?;
-        let symbol = cards.segment(*k).map(|s| s.symbol.clone()).unwrap_or_default();
+        let symbol = cards
+            .segment(*k)
+            .map(|s| s.symbol.clone())
+            .unwrap_or_default();
         cards.initial_conditions.positions.push(InitialPosition {
             segment: *k,
             symbol,
@@ -66,7 +75,10 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
         } else {
             Vec::new()
         };
-        let symbol = cards.segment(k).map(|s| s.symbol.clone()).unwrap_or_default();
+        let symbol = cards
+            .segment(k)
+            .map(|s| s.symbol.clone())
+            .unwrap_or_default();
         cards.initial_conditions.rotations.push(InitialRotation {
             segment: k,
             symbol,
@@ -97,7 +109,10 @@ pub fn write(sink: &mut dyn Sink, cards: &Cards) {
         let p = ic.positions.iter().find(|p| p.segment == k);
         let mut v = rs(&p.map(|p| p.position).unwrap_or_default());
         v.extend(rs(&p.map(|p| p.velocity).unwrap_or_default()));
-        v.extend([i(p.map(|p| p.iref2).unwrap_or(0)), i(p.map(|p| p.iref4).unwrap_or(0))]);
+        v.extend([
+            i(p.map(|p| p.iref2).unwrap_or(0)),
+            i(p.map(|p| p.iref4).unwrap_or(0)),
+        ]);
         sink.write("G.2", G2, &v);
     }
     for k in 1..=cards.segments.len() as i64 {

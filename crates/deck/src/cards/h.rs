@@ -37,7 +37,8 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
         let mut push = |v: &[crate::source::Val], o: usize| {
             req.references.push(at(v, o).i());
             req.items.push(at(v, o + 1).i());
-            req.points.push([at(v, o + 2).f(), at(v, o + 3).f(), at(v, o + 4).f()]);
+            req.points
+                .push([at(v, o + 2).f(), at(v, o + 3).f(), at(v, o + 4).f()]);
             req.flags.push(at(v, o + 5).i());
         };
         if ksg > 0 {
@@ -122,28 +123,55 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
 fn peek_second(src: &dyn Source) -> usize {
     let Some(l) = src.peek_line() else { return 0 };
     let n = if src.fixed() {
-        l.text.chars().skip(3).take(3).collect::<String>().trim().parse::<i64>().ok()
+        l.text
+            .chars()
+            .skip(3)
+            .take(3)
+            .collect::<String>()
+            .trim()
+            .parse::<i64>()
+            .ok()
     } else {
-        l.text.split_whitespace().nth(1).and_then(|t| t.parse::<i64>().ok())
+        l.text
+            .split_whitespace()
+            .nth(1)
+            .and_then(|t| t.parse::<i64>().ok())
     };
     n.unwrap_or(0).clamp(0, 60) as usize
 }
 
 pub fn write(sink: &mut dyn Sink, cards: &Cards) {
-    let req = |c: &'static str| cards.time_history_requests.iter().filter(move |r| r.card == c);
+    let req = |c: &'static str| {
+        cards
+            .time_history_requests
+            .iter()
+            .filter(move |r| r.card == c)
+    };
     for card in ["H.1", "H.2", "H.3"] {
         let r = req(card).next();
         let n = r.map(|r| r.items.len()).unwrap_or(0);
         let item = |k: usize| {
             let r = r?;
             let p = r.points.get(k).copied().unwrap_or([0.0; 3]);
-            let mut v = vec![i(r.references.get(k).copied().unwrap_or(0)), i(r.items.get(k).copied().unwrap_or(0))];
+            let mut v = vec![
+                i(r.references.get(k).copied().unwrap_or(0)),
+                i(r.items.get(k).copied().unwrap_or(0)),
+            ];
             v.extend(rs(&p));
             v.push(i(r.flags.get(k).copied().unwrap_or(0)));
             Some(v)
         };
         let mut first = vec![i(n as i64)];
-        first.extend(item(0).unwrap_or_else(|| vec![i(0), i(0), super::r(0.0), super::r(0.0), super::r(0.0), i(0)]));
+        first.extend(item(0).unwrap_or_else(|| {
+            vec![
+                i(0),
+                i(0),
+                super::r(0.0),
+                super::r(0.0),
+                super::r(0.0),
+                i(0),
+            ]
+        }));
         sink.write(&format!("{card}.a"), H1A, &first);
         for k in 1..n {
             sink.write(&format!("{card}.b"), H1B, &item(k).unwrap_or_default());
@@ -170,7 +198,10 @@ pub fn write(sink: &mut dyn Sink, cards: &Cards) {
     sink.write("H.10.a", "I6", &[i(groups.len() as i64)]);
     let refs: Vec<&ExtraCard> = cards.extra.iter().filter(|e| e.card == "H.10.c").collect();
     for (k, g) in groups.iter().enumerate() {
-        let mut v = vec![i(g.references.first().copied().unwrap_or(0)), i(g.items.len() as i64)];
+        let mut v = vec![
+            i(g.references.first().copied().unwrap_or(0)),
+            i(g.items.len() as i64),
+        ];
         v.extend(g.items.iter().map(|x| i(*x)));
         sink.write("H.10.b", H10B, &v);
         match refs.get(k) {

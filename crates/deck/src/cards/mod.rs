@@ -57,13 +57,20 @@ pub(crate) fn s(x: &str) -> Out {
 /// Cards of a section this reader has no layout for, taken by their labels:
 /// the lines labelled `prefix…`, and unlabelled lines right after them, kept
 /// verbatim after group `after`.
-pub(crate) fn take_by_label(src: &mut dyn Source, prefix: &str, after: &str, cards: &mut Cards) -> Result<usize> {
+pub(crate) fn take_by_label(
+    src: &mut dyn Source,
+    prefix: &str,
+    after: &str,
+    cards: &mut Cards,
+) -> Result<usize> {
     let mut n = 0;
     loop {
         let Some(line) = src.peek_line() else { break };
         let label = line.label.clone();
         let ok = match &label {
-            Some(l) => l.to_ascii_uppercase().starts_with(&prefix.to_ascii_uppercase()),
+            Some(l) => l
+                .to_ascii_uppercase()
+                .starts_with(&prefix.to_ascii_uppercase()),
             None => n > 0 && !line.text.trim().is_empty(),
         };
         if !ok {
@@ -103,6 +110,10 @@ pub(crate) fn read_array(src: &mut dyn Source, card: &str, n: usize) -> Result<V
 
 pub(crate) fn write_array(sink: &mut dyn Sink, card: &str, values: &[i64]) {
     for chunk in values.chunks(18) {
-        sink.write(card, "18I4", &chunk.iter().map(|v| i(*v)).collect::<Vec<_>>());
+        sink.write(
+            card,
+            "18I4",
+            &chunk.iter().map(|v| i(*v)).collect::<Vec<_>>(),
+        );
     }
 }

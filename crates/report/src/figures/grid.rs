@@ -15,7 +15,12 @@ pub fn figures(g: &GridResult) -> Vec<Figure> {
 
 fn shear_vs_dv(g: &GridResult) -> Figure {
     let s = svg(W, H, |root| {
-        let ys = g.runs.iter().flat_map(|r| [r.peak_shear_lb, r.rod_shear_lb]).flatten().chain(std::iter::once(0.0));
+        let ys = g
+            .runs
+            .iter()
+            .flat_map(|r| [r.peak_shear_lb, r.rod_shear_lb])
+            .flatten()
+            .chain(std::iter::once(0.0));
         let mut c = chart(
             &root,
             Some("ATB re-runs: peak lumbar shear vs Δv"),
@@ -34,20 +39,31 @@ fn shear_vs_dv(g: &GridResult) -> Figure {
                 .collect();
             c.draw_series(LineSeries::new(atb.clone(), col.stroke_width(2)))?
                 .label(format!("ATB, k = {k} lb/in"))
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                });
             for r in &runs {
-                let (Some(dv), Some(v)) = (r.dv_mph, r.peak_shear_lb) else { continue };
+                let (Some(dv), Some(v)) = (r.dv_mph, r.peak_shear_lb) else {
+                    continue;
+                };
                 match r.status {
                     RunStatus::Completed => {
                         c.draw_series(std::iter::once(Circle::new((dv, v), 4, col.filled())))?;
                     }
                     RunStatus::NotConverged => {
-                        c.draw_series(std::iter::once(Circle::new((dv, v), 5, col.stroke_width(2))))?;
+                        c.draw_series(std::iter::once(Circle::new(
+                            (dv, v),
+                            5,
+                            col.stroke_width(2),
+                        )))?;
                     }
                     _ => {}
                 }
             }
-            let rod: Vec<(f64, f64)> = runs.iter().filter_map(|r| Some((r.dv_mph?, r.rod_shear_lb?))).collect();
+            let rod: Vec<(f64, f64)> = runs
+                .iter()
+                .filter_map(|r| Some((r.dv_mph?, r.rod_shear_lb?)))
+                .collect();
             c.draw_series(DashedLineSeries::new(rod, 6, 4, col.stroke_width(1)))?;
         }
         // Failed runs: a cross on the Δv axis.
@@ -58,13 +74,22 @@ fn shear_vs_dv(g: &GridResult) -> Figure {
             .filter_map(|r| Some((r.dv_mph?, r.peak_shear_lb.unwrap_or(0.0))))
             .collect();
         if !failed.is_empty() {
-            c.draw_series(failed.iter().map(|p| Cross::new(*p, 6, RED.stroke_width(2))))?
-                .label("failed or not run")
-                .legend(|(x, y)| Cross::new((x + 10, y), 5, RED.stroke_width(2)));
+            c.draw_series(
+                failed
+                    .iter()
+                    .map(|p| Cross::new(*p, 6, RED.stroke_width(2))),
+            )?
+            .label("failed or not run")
+            .legend(|(x, y)| Cross::new((x + 10, y), 5, RED.stroke_width(2)));
         }
-        c.draw_series(std::iter::once(PathElement::new(vec![(0.0, 0.0), (0.0, 0.0)], BLACK)))?
-            .label("dashed: rod model at the same point")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 6, y), (x + 10, y), (x + 16, y)], BLACK));
+        c.draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), (0.0, 0.0)],
+            BLACK,
+        )))?
+        .label("dashed: rod model at the same point")
+        .legend(|(x, y)| {
+            PathElement::new(vec![(x, y), (x + 6, y), (x + 10, y), (x + 16, y)], BLACK)
+        });
         legend(&mut c, SeriesLabelPosition::UpperLeft)?;
         Ok(())
     });
@@ -81,7 +106,10 @@ fn shear_vs_dv(g: &GridResult) -> Figure {
             "{},{},{},{}\n",
             csv_row(&[r.k_lb_in.unwrap_or(f64::NAN), r.dv_mph.unwrap_or(f64::NAN)]),
             r.status.label(),
-            csv_row(&[r.peak_shear_lb.unwrap_or(f64::NAN), r.rod_shear_lb.unwrap_or(f64::NAN)]),
+            csv_row(&[
+                r.peak_shear_lb.unwrap_or(f64::NAN),
+                r.rod_shear_lb.unwrap_or(f64::NAN)
+            ]),
             csv_row(&[r.time_ms.unwrap_or(f64::NAN)])
         );
     }
@@ -110,25 +138,40 @@ fn iso_shear(g: &GridResult) -> Figure {
             let mut labelled = false;
             for line in g.contours_atb.iter().filter(|l| l.level == *level) {
                 for pl in &line.lines {
-                    let s = c.draw_series(LineSeries::new(pl.iter().map(|p| (p[0], p[1])), col.stroke_width(2)))?;
+                    let s = c.draw_series(LineSeries::new(
+                        pl.iter().map(|p| (p[0], p[1])),
+                        col.stroke_width(2),
+                    ))?;
                     if !labelled {
-                        s.label(format!("{level} lb")).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
+                        s.label(format!("{level} lb")).legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                        });
                         labelled = true;
                     }
                 }
             }
             for line in g.contours_rod.iter().filter(|l| l.level == *level) {
                 for pl in &line.lines {
-                    let s = c.draw_series(DashedLineSeries::new(pl.iter().map(|p| (p[0], p[1])), 6, 4, col.stroke_width(1)))?;
+                    let s = c.draw_series(DashedLineSeries::new(
+                        pl.iter().map(|p| (p[0], p[1])),
+                        6,
+                        4,
+                        col.stroke_width(1),
+                    ))?;
                     if !labelled {
-                        s.label(format!("{level} lb (rod only)")).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col));
+                        s.label(format!("{level} lb (rod only)"))
+                            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col));
                         labelled = true;
                     }
                 }
             }
         }
         if let Some(why) = &g.contours_atb_absent {
-            root.draw(&Text::new(format!("ATB contours not drawn: {why}"), (80, 40), ("sans-serif", 12).into_font().color(&RED)))?;
+            root.draw(&Text::new(
+                format!("ATB contours not drawn: {why}"),
+                (80, 40),
+                ("sans-serif", 12).into_font().color(&RED),
+            ))?;
         }
         legend(&mut c, SeriesLabelPosition::UpperRight)?;
         Ok(())
@@ -156,7 +199,12 @@ fn iso_shear(g: &GridResult) -> Figure {
 fn amplification(g: &GridResult) -> Figure {
     let kr = g.reference_k.unwrap_or(f64::NAN);
     let s = svg(W, H, |root| {
-        let ys = g.amplification.iter().flat_map(|a| [a.atb, a.rod]).flatten().chain(std::iter::once(1.0));
+        let ys = g
+            .amplification
+            .iter()
+            .flat_map(|a| [a.atb, a.rod])
+            .flatten()
+            .chain(std::iter::once(1.0));
         let mut c = chart(
             &root,
             Some(&format!("Amplification of the shear: {kr} lb/in over k")),
@@ -177,7 +225,9 @@ fn amplification(g: &GridResult) -> Figure {
             let atb = pts(false);
             c.draw_series(LineSeries::new(atb.clone(), col.stroke_width(2)))?
                 .label(format!("ATB: {kr} over {k} lb/in"))
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2)));
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                });
             c.draw_series(atb.iter().map(|p| Circle::new(*p, 3, col.filled())))?;
             c.draw_series(DashedLineSeries::new(pts(true), 6, 4, col.stroke_width(1)))?;
         }
@@ -186,7 +236,12 @@ fn amplification(g: &GridResult) -> Figure {
     });
     let mut csv = "k (lb/in),dv (mph),ATB amplification,rod amplification\n".to_string();
     for a in &g.amplification {
-        csv += &csv_row(&[a.k_lb_in, a.dv_mph, a.atb.unwrap_or(f64::NAN), a.rod.unwrap_or(f64::NAN)]);
+        csv += &csv_row(&[
+            a.k_lb_in,
+            a.dv_mph,
+            a.atb.unwrap_or(f64::NAN),
+            a.rod.unwrap_or(f64::NAN),
+        ]);
         csv.push('\n');
     }
     Figure {

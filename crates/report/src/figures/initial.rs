@@ -4,7 +4,9 @@
 //! its normal. The scale is the same on both axes, so a foot that meets a
 //! floor line meets it on the page.
 
-use atb_aou::frames::{place_ellipsoid, place_plane, projected_ellipse, PlacedEllipsoid, PlacedPlane};
+use atb_aou::frames::{
+    place_ellipsoid, place_plane, projected_ellipse, PlacedEllipsoid, PlacedPlane,
+};
 use nalgebra::{Point3, Vector2, Vector3};
 use plotters::prelude::*;
 
@@ -54,7 +56,12 @@ fn views() -> [View; 3] {
 /// Clip a convex polygon to the rectangle (Sutherland–Hodgman).
 fn clip(poly: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> Vec<(f64, f64)> {
     type Edge = (usize, f64, bool); // coordinate 0/1, bound, keep >= bound
-    let edges: [Edge; 4] = [(0, x.0, true), (0, x.1, false), (1, y.0, true), (1, y.1, false)];
+    let edges: [Edge; 4] = [
+        (0, x.0, true),
+        (0, x.1, false),
+        (1, y.0, true),
+        (1, y.1, false),
+    ];
     let mut out = poly.to_vec();
     for (axis, bound, ge) in edges {
         let inside = |p: &(f64, f64)| {
@@ -73,7 +80,11 @@ fn clip(poly: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> Vec<(f64, f64)> {
             };
             let cut = |a: &(f64, f64), b: &(f64, f64)| {
                 let (va, vb) = if axis == 0 { (a.0, b.0) } else { (a.1, b.1) };
-                let t = if vb != va { (bound - va) / (vb - va) } else { 0.0 };
+                let t = if vb != va {
+                    (bound - va) / (vb - va)
+                } else {
+                    0.0
+                };
                 (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1))
             };
             match (inside(cur), inside(prev)) {
@@ -156,10 +167,19 @@ pub(super) fn figures(a: &Analysis) -> Vec<Figure> {
     let mut out = Vec::new();
     for v in views() {
         let proj = |p: &Point3<f64>| (p.coords.dot(&v.right), p.coords.dot(&v.up));
-        let outlines: Vec<Vec<(f64, f64)>> = s.ellipsoids.iter().map(|(_, _, e)| outline(e, &v)).collect();
+        let outlines: Vec<Vec<(f64, f64)>> = s
+            .ellipsoids
+            .iter()
+            .map(|(_, _, e)| outline(e, &v))
+            .collect();
         // The view frames the bodies (and a margin), not the often huge planes.
         let pts = outlines.iter().flatten();
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
         for (x, y) in pts {
             x0 = x0.min(*x);
             x1 = x1.max(*x);
@@ -203,28 +223,54 @@ pub(super) fn figures(a: &Analysis) -> Vec<Figure> {
                     closed.push(*first);
                 }
                 let col = colour(i);
-                c.draw_series(std::iter::once(Polygon::new(clipped.clone(), col.mix(0.08))))?;
+                c.draw_series(std::iter::once(Polygon::new(
+                    clipped.clone(),
+                    col.mix(0.08),
+                )))?;
                 c.draw_series(LineSeries::new(closed, col.stroke_width(2)))?
                     .label(format!("plane {n} {name}"))
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col));
                 let k = clipped.len() as f64;
-                let (cx, cy) = clipped.iter().fold((0.0, 0.0), |s, p| (s.0 + p.0 / k, s.1 + p.1 / k));
+                let (cx, cy) = clipped
+                    .iter()
+                    .fold((0.0, 0.0), |s, p| (s.0 + p.0 / k, s.1 + p.1 / k));
                 let nx = p.normal.dot(&v.right);
                 let ny = p.normal.dot(&v.up);
                 let len = 0.06 * (x1 - x0);
                 if nx.abs() + ny.abs() > 1e-6 {
-                    c.draw_series(LineSeries::new(vec![(cx, cy), (cx + len * nx, cy + len * ny)], col.stroke_width(1)))?;
-                    c.draw_series(std::iter::once(Circle::new((cx + len * nx, cy + len * ny), 3, col.filled())))?;
+                    c.draw_series(LineSeries::new(
+                        vec![(cx, cy), (cx + len * nx, cy + len * ny)],
+                        col.stroke_width(1),
+                    ))?;
+                    c.draw_series(std::iter::once(Circle::new(
+                        (cx + len * nx, cy + len * ny),
+                        3,
+                        col.filled(),
+                    )))?;
                 }
-                c.draw_series(std::iter::once(Text::new(format!("{n}"), (cx, cy), (FONT, 12).into_font().color(&col))))?;
+                c.draw_series(std::iter::once(Text::new(
+                    format!("{n}"),
+                    (cx, cy),
+                    (FONT, 12).into_font().color(&col),
+                )))?;
             }
             for ((_, sym, _), o) in s.ellipsoids.iter().zip(&outlines) {
                 c.draw_series(LineSeries::new(o.clone(), BLACK.stroke_width(1)))?;
                 let k = o.len() as f64;
-                let (cx, cy) = o.iter().fold((0.0, 0.0), |s, p| (s.0 + p.0 / k, s.1 + p.1 / k));
-                c.draw_series(std::iter::once(Text::new(sym.trim().to_string(), (cx, cy), (FONT, 10))))?;
+                let (cx, cy) = o
+                    .iter()
+                    .fold((0.0, 0.0), |s, p| (s.0 + p.0 / k, s.1 + p.1 / k));
+                c.draw_series(std::iter::once(Text::new(
+                    sym.trim().to_string(),
+                    (cx, cy),
+                    (FONT, 10),
+                )))?;
             }
-            c.draw_series(s.joints.iter().map(|(_, p)| Circle::new(proj(p), 2, RGBColor(200, 0, 0).filled())))?;
+            c.draw_series(
+                s.joints
+                    .iter()
+                    .map(|(_, p)| Circle::new(proj(p), 2, RGBColor(200, 0, 0).filled())),
+            )?;
             if !s.planes.is_empty() {
                 c.configure_series_labels()
                     .background_style(WHITE.mix(0.85))
@@ -266,7 +312,11 @@ fn csv(a: &Analysis, s: &Scene) -> String {
         );
     }
     for (sym, p) in &s.joints {
-        out += &format!("joint,,{},{}\n", csv_header(std::slice::from_ref(sym)), csv_row(&[p.x, p.y, p.z]));
+        out += &format!(
+            "joint,,{},{}\n",
+            csv_header(std::slice::from_ref(sym)),
+            csv_row(&[p.x, p.y, p.z])
+        );
     }
     for (n, name, p) in &s.planes {
         for (k, c) in p.corners.iter().enumerate() {
