@@ -30,7 +30,8 @@ fn step_adequacy_on_2496_lists_every_contact_worst_first() {
     let Some(c) = support::corpus() else { return };
     let mut f = atb_aou::read_path(c.join("2496/2496_2.aou")).unwrap();
     let it = item(&f, "integration.step_adequacy");
-    // Every plane and segment contact with a force-deflection function.
+    // Every one of its 39 plane and 44 segment contacts has a force-deflection
+    // function and a body segment, and none has a printed history: all 83.
     let with_f1 = f
         .plane_contacts
         .iter()
@@ -40,10 +41,16 @@ fn step_adequacy_on_2496_lists_every_contact_worst_first() {
             .iter()
             .filter(|p| p.functions[0] > 0)
             .count();
+    assert_eq!(
+        (f.plane_contacts.len(), f.segment_contacts.len(), with_f1),
+        (39, 44, 83)
+    );
+    assert_eq!(it.findings.len(), 83);
     assert!(
-        it.findings.len() >= with_f1 - 5 && it.findings.len() <= with_f1,
-        "{} of {with_f1}",
-        it.findings.len()
+        it.summary
+            .starts_with("83 contact(s), 0 printed closing and 83 assumed to close"),
+        "{}",
+        it.summary
     );
     let ratios: Vec<f64> = it
         .findings

@@ -91,6 +91,22 @@ impl Cmp {
         }
     }
 
+    /// Two integer lists value by value (as far as both go); `field(k)`
+    /// names value k (0-based).
+    fn ints(
+        &mut self,
+        card: &str,
+        field: impl Fn(usize) -> String,
+        d: &[i64],
+        e: &[i64],
+        ds: Span,
+        es: Span,
+    ) {
+        for (k, (x, y)) in d.iter().zip(e).enumerate() {
+            self.int(card, &field(k), *x, *y, ds, es);
+        }
+    }
+
     fn int(&mut self, card: &str, field: &str, d: i64, e: i64, ds: Span, es: Span) {
         self.out.compared += 1;
         if d != e {
@@ -803,9 +819,14 @@ fn dcards(c: &mut Cmp, d: &Cards, e: &Cards) {
     }
     if let (Some(a), Some(b)) = (&d.symmetry, &e.symmetry) {
         if c.count("D.7 NSYM", a.nsym.len(), b.nsym.len(), a.span, b.span) {
-            for (k, (x, y)) in a.nsym.iter().zip(&b.nsym).enumerate() {
-                c.int("D.7", &format!("NSYM({})", k + 1), *x, *y, a.span, b.span);
-            }
+            c.ints(
+                "D.7",
+                |k| format!("NSYM({})", k + 1),
+                &a.nsym,
+                &b.nsym,
+                a.span,
+                b.span,
+            );
         }
     }
     if c.count(
@@ -991,16 +1012,14 @@ fn fcards(c: &mut Cmp, d: &Cards, e: &Cards) {
                 b.span,
             );
             c.int(&card, "ellipsoid", a.ellipsoid, b.ellipsoid, a.span, b.span);
-            for (j, (x, y)) in a.functions.iter().zip(&b.functions).enumerate() {
-                c.int(
-                    &card,
-                    &format!("function slot {}", j + 1),
-                    *x,
-                    *y,
-                    a.span,
-                    b.span,
-                );
-            }
+            c.ints(
+                &card,
+                |j| format!("function slot {}", j + 1),
+                &a.functions,
+                &b.functions,
+                a.span,
+                b.span,
+            );
             c.int(&card, "NX", a.option, b.option, a.span, b.span);
             // Any NOUT other than 1 means no time history.
             c.int(
@@ -1054,16 +1073,14 @@ fn fcards(c: &mut Cmp, d: &Cards, e: &Cards) {
                 a.span,
                 b.span,
             );
-            for (j, (x, y)) in a.functions.iter().zip(&b.functions).enumerate() {
-                c.int(
-                    &card,
-                    &format!("function slot {}", j + 1),
-                    *x,
-                    *y,
-                    a.span,
-                    b.span,
-                );
-            }
+            c.ints(
+                &card,
+                |j| format!("function slot {}", j + 1),
+                &a.functions,
+                &b.functions,
+                a.span,
+                b.span,
+            );
             c.int(
                 &card,
                 "NOUT",
@@ -1074,36 +1091,30 @@ fn fcards(c: &mut Cmp, d: &Cards, e: &Cards) {
             );
         }
     }
-    if !d.f4_counts.is_empty() && e.f4_counts.is_empty() {
-        if c.decks {
-            for (k, (x, y)) in d.f4_counts.iter().zip(&e.f4_counts).enumerate() {
-                c.int(
-                    "F.4.a",
-                    &format!("count for joint {}", k + 1),
-                    *x,
-                    *y,
-                    Span::default(),
-                    Span::default(),
-                );
-            }
-        } else {
-            c.skip("F.4.a", "counts", "the echo does not print the F.4 cards");
-        }
+    if c.decks {
+        c.ints(
+            "F.4.a",
+            |k| format!("count for joint {}", k + 1),
+            &d.f4_counts,
+            &e.f4_counts,
+            Span::default(),
+            Span::default(),
+        );
+    } else if !d.f4_counts.is_empty() && e.f4_counts.is_empty() {
+        c.skip("F.4.a", "counts", "the echo does not print the F.4 cards");
     }
     if let (Some(a), Some(b)) = (&d.harness, &e.harness) {
         c.count("F.8 belts", a.belts.len(), b.belts.len(), a.span, b.span);
         for (x, y) in a.belts.iter().zip(&b.belts) {
             let card = format!("F.8 harness {} belt {}", x.harness, x.belt);
-            for (j, (u, w)) in x.functions.iter().zip(&y.functions).enumerate() {
-                c.int(
-                    &card,
-                    &format!("function {}", j + 1),
-                    *u,
-                    *w,
-                    x.span,
-                    y.span,
-                );
-            }
+            c.ints(
+                &card,
+                |j| format!("function {}", j + 1),
+                &x.functions,
+                &y.functions,
+                x.span,
+                y.span,
+            );
             c.num(
                 &card,
                 "reference slack",
@@ -1304,33 +1315,34 @@ fn hcards(c: &mut Cmp, d: &Cards, e: &Cards) {
         };
         c.int(&card, "KSG", a.count, b.count, a.span, b.span);
         if a.items.len() == b.items.len() {
-            for (k, (x, y)) in a.items.iter().zip(&b.items).enumerate() {
-                c.int(&card, &format!("item {}", k + 1), *x, *y, a.span, b.span);
-            }
+            c.ints(
+                &card,
+                |k| format!("item {}", k + 1),
+                &a.items,
+                &b.items,
+                a.span,
+                b.span,
+            );
         }
         if a.references.len() == b.references.len() {
-            for (k, (x, y)) in a.references.iter().zip(&b.references).enumerate() {
-                c.int(
-                    &card,
-                    &format!("reference {}", k + 1),
-                    *x,
-                    *y,
-                    a.span,
-                    b.span,
-                );
-            }
+            c.ints(
+                &card,
+                |k| format!("reference {}", k + 1),
+                &a.references,
+                &b.references,
+                a.span,
+                b.span,
+            );
         }
         if c.decks && a.flags.len() == b.flags.len() {
-            for (k, (x, y)) in a.flags.iter().zip(&b.flags).enumerate() {
-                c.int(
-                    &card,
-                    &format!("item {} NODPR", k + 1),
-                    *x,
-                    *y,
-                    a.span,
-                    b.span,
-                );
-            }
+            c.ints(
+                &card,
+                |k| format!("item {} NODPR", k + 1),
+                &a.flags,
+                &b.flags,
+                a.span,
+                b.span,
+            );
         }
         if c.decks && a.points.len() == b.points.len() {
             for (k, (x, y)) in a.points.iter().zip(&b.points).enumerate() {

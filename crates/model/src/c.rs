@@ -120,6 +120,30 @@ pub struct Vehicle {
     pub span: Span,
 }
 
+impl Vehicle {
+    /// A vehicle of card C.1's `title` and card C.2's `params`, its kind
+    /// from NATAB (0 half-sine, > 0 table, < 0 the 6-DOF or spline options,
+    /// which card C.2.b tells apart), its tables still empty.
+    pub fn new(title: String, params: VehicleParams, span: Span) -> Self {
+        let kind = match params.natab {
+            0 => VehicleKind::HalfSine,
+            n if n > 0 => VehicleKind::Table,
+            _ => VehicleKind::Spline,
+        };
+        Vehicle {
+            title,
+            kind,
+            params,
+            pulse: Vec::new(),
+            spline: None,
+            linear_history: Vec::new(),
+            angular_history: Vec::new(),
+            notes: Vec::new(),
+            span,
+        }
+    }
+}
+
 /// A vehicle's state at the start of its motion table, as the echo gives it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct VehicleState {

@@ -111,3 +111,18 @@ pub struct TimeHistoryRequest {
     pub flags: Vec<i64>,
     pub span: Span,
 }
+
+impl TimeHistoryRequest {
+    /// A request of card `card` for `count` items, the lists empty.
+    pub fn new(card: &str, count: i64, span: Span) -> Self {
+        TimeHistoryRequest {
+            card: card.to_string(),
+            count,
+            items: Vec::new(),
+            references: Vec::new(),
+            points: Vec::new(),
+            flags: Vec::new(),
+            span,
+        }
+    }
+}

@@ -100,39 +100,40 @@ pub fn cross_check(cards: &Cards) -> Vec<Warning> {
             }
             _ => {}
         }
-        for s in [c.attached_segment, c.contact_segment] {
-            if !seg_ok(s) {
-                odd_segments.entry(s).or_insert((c.span, 0)).1 += 1;
-            }
-        }
-        for n in c.functions {
-            if !fn_ok(n) {
-                warn(
-                    c.span,
-                    format!("F.1 contact names function {n}, which is not defined"),
-                );
-            }
-        }
-        if c.functions[4] == 0 {
-            warn(
-                c.span,
-                "F.1 contact has no friction function (ATB stops with code 105)".into(),
-            );
-        }
     }
-    for c in &cards.segment_contacts {
-        for s in [c.segment, c.contact_segment] {
+    // Both kinds of contact: segments that exist, functions that are
+    // defined, a friction function (stop code 105 without one).
+    let plane = cards.plane_contacts.iter().map(|c| {
+        (
+            "F.1",
+            c.span,
+            [c.attached_segment, c.contact_segment],
+            c.functions,
+        )
+    });
+    let segment = cards
+        .segment_contacts
+        .iter()
+        .map(|c| ("F.3", c.span, [c.segment, c.contact_segment], c.functions));
+    for (card, span, segments, functions) in plane.chain(segment) {
+        for s in segments {
             if !seg_ok(s) {
-                odd_segments.entry(s).or_insert((c.span, 0)).1 += 1;
+                odd_segments.entry(s).or_insert((span, 0)).1 += 1;
             }
         }
-        for n in c.functions {
+        for n in functions {
             if !fn_ok(n) {
                 warn(
-                    c.span,
-                    format!("F.3 contact names function {n}, which is not defined"),
+                    span,
+                    format!("{card} contact names function {n}, which is not defined"),
                 );
             }
+        }
+        if functions[4] == 0 {
+            warn(
+                span,
+                format!("{card} contact has no friction function (ATB stops with code 105)"),
+            );
         }
     }
     for (s, (span, n)) in odd_segments {

@@ -61,8 +61,9 @@ pub struct Change {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Severity {
     pub kind: DeliveryKind,
-    /// Δv (or impact speed), in the file's velocity unit.
+    /// Δv (or impact speed), in `dv_unit`, the file's velocity unit.
     pub dv: f64,
+    pub dv_unit: String,
     pub dv_mph: f64,
     /// `the C.3 deceleration table of vehicle 1 "SLED ACCELERATION - 20G PEAK"`.
     pub carried_by: String,
@@ -111,13 +112,7 @@ pub fn seat_back(file: &AouFile, planes: &[i64], t: &Thresholds) -> Vec<usize> {
 
 fn contact_label(file: &AouFile, k: usize) -> String {
     match file.plane_contacts.get(k) {
-        Some(c) => format!(
-            "F.1 plane {} {} vs segment {} {}",
-            c.plane,
-            file.plane(c.plane).map(|p| p.name.as_str()).unwrap_or(""),
-            c.contact_segment,
-            file.segment_name(c.contact_segment).unwrap_or_default()
-        ),
+        Some(c) => format!("F.1 {}", atb_checks::checks::plane_contact_label(file, c)),
         None => format!("F.1 contact {k}"),
     }
 }
@@ -212,6 +207,7 @@ pub fn severity(file: &AouFile) -> Result<Severity, RerunError> {
     Ok(Severity {
         kind: d.kind,
         dv,
+        dv_unit: vel,
         dv_mph: mph(dv),
         carried_by,
         span,

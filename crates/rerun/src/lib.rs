@@ -133,15 +133,7 @@ pub fn write_decks(
         seat_back_contacts: counterfactual::seat_back(file, &req.planes, t)
             .iter()
             .filter_map(|k| file.plane_contacts.get(*k))
-            .map(|c| {
-                format!(
-                    "plane {} {} vs segment {} {}",
-                    c.plane,
-                    file.plane(c.plane).map(|p| p.name.as_str()).unwrap_or(""),
-                    c.contact_segment,
-                    file.segment_name(c.contact_segment).unwrap_or_default()
-                )
-            })
+            .map(|c| atb_checks::checks::plane_contact_label(file, c))
             .collect(),
         severity: if req.dvs_mph.is_empty() {
             None

@@ -66,6 +66,23 @@ pub fn corpus_files(extensions: &[&str]) -> Vec<PathBuf> {
     out
 }
 
+/// Our `.aou` fixtures of every case kind (a seated rear impact, a minimal
+/// listing, a pedestrian struck by a car of segments, a moving car into a
+/// pedestrian), then every corpus `.aou`.
+pub fn all_aou() -> Vec<PathBuf> {
+    let mut out: Vec<PathBuf> = [
+        "rear-impact-demo.aou",
+        "minimal.aou",
+        "struck-by-segment-car.aou",
+        "pedestrian-moving-vehicle.aou",
+    ]
+    .iter()
+    .map(|f| fixture(f))
+    .collect();
+    out.extend(corpus_files(&["aou"]));
+    out
+}
+
 /// A fresh temporary directory for one test.
 pub fn tmp(prefix: &str, name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("{prefix}-{}-{name}", std::process::id()));

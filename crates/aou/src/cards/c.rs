@@ -61,22 +61,7 @@ pub(crate) fn parse(cur: &mut Cursor<'_>) -> Result<Vehicle> {
         mseg: get(&v, 13) as i64,
         span: vl.span(),
     };
-    let kind = match params.natab {
-        0 => VehicleKind::HalfSine,
-        n if n > 0 => VehicleKind::Table,
-        _ => VehicleKind::Spline,
-    };
-    let mut vehicle = Vehicle {
-        title,
-        kind,
-        params,
-        pulse: Vec::new(),
-        spline: None,
-        linear_history: Vec::new(),
-        angular_history: Vec::new(),
-        notes: Vec::new(),
-        span: head.span(),
-    };
+    let mut vehicle = Vehicle::new(title, params, head.span());
     // VINTST messages about ignored C.2 fields come before the motion block.
     loop {
         cur.skip_blank();

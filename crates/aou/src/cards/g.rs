@@ -234,13 +234,8 @@ pub(crate) fn parse_h(
             let card = crate::text::decode(body.get(..card_end).unwrap_or(&[])).replace(' ', "");
             let v = numbers(body.get(card_end..).unwrap_or(&[])).unwrap_or_default();
             out.push(TimeHistoryRequest {
-                card,
-                count: v.first().copied().unwrap_or(0.0) as i64,
                 items: v.iter().skip(1).map(|x| *x as i64).collect(),
-                references: Vec::new(),
-                points: Vec::new(),
-                flags: Vec::new(),
-                span: l.span(),
+                ..TimeHistoryRequest::new(&card, v.first().copied().unwrap_or(0.0) as i64, l.span())
             });
             cur.advance();
             continue;

@@ -87,10 +87,7 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
     for (k, c) in f.plane_contacts.iter().enumerate() {
         let seg_name = f.segment_name(c.contact_segment).unwrap_or_default();
         let plane_name = f.plane(c.plane).map(|p| p.name.clone()).unwrap_or_default();
-        let label = format!(
-            "plane {} {} vs segment {} {}",
-            c.plane, plane_name, c.contact_segment, seg_name
-        );
+        let label = super::plane_contact_label(f, c);
         let mut ev = Vec::new();
         let geometry = f.plane(c.plane).and_then(|p| {
             let pl = place_plane(p, c.attached_segment, &frames)?;

@@ -270,9 +270,9 @@ fn peak_finding(f: &AouFile, p: &Peak, ms: f64) -> Finding {
         p.unit,
         fmt_num(p.time_ms)
     )];
-    if let Some(c) = nearest {
-        ev.push(Evidence::text(
-            "nearest failure in time",
+    let failure = |label: &str, c: &atb_aou::ConvergenceFailure| {
+        Evidence::text(
+            label,
             format!(
                 "{} {} at {} {tu} ({} ms from the peak)",
                 c.segment,
@@ -281,7 +281,10 @@ fn peak_finding(f: &AouFile, p: &Peak, ms: f64) -> Finding {
                 fmt_num(dist(c))
             ),
             c.span,
-        ));
+        )
+    };
+    if let Some(c) = nearest {
+        ev.push(failure("nearest failure in time", c));
         notes.push(format!(
             "nearest failure {} ms away ({} {})",
             fmt_num(dist(c)),
@@ -291,16 +294,9 @@ fn peak_finding(f: &AouFile, p: &Peak, ms: f64) -> Finding {
     }
     let status = match nearest_here {
         Some(c) => {
-            ev.push(Evidence::text(
+            ev.push(failure(
                 "nearest failure on the same or an adjacent segment",
-                format!(
-                    "{} {} at {} {tu} ({} ms from the peak)",
-                    c.segment,
-                    c.quantity,
-                    fmt_num(c.time_s),
-                    fmt_num(dist(c))
-                ),
-                c.span,
+                c,
             ));
             if dist(c) <= NEAR_MS {
                 notes.push(format!("a failure on {} {} ms from it: the peak rests on a step the integrator did not accept", c.segment, fmt_num(dist(c))));

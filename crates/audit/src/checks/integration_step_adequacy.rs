@@ -81,26 +81,14 @@ pub fn check(ctx: &Ctx<'_>) -> Item {
             never += 1;
             continue;
         }
-        let label = format!(
-            "plane {} {} vs segment {} {}",
-            c.plane,
-            f.plane(c.plane).map(|p| p.name.as_str()).unwrap_or(""),
-            c.contact_segment,
-            f.segment_name(c.contact_segment).unwrap_or_default()
-        );
+        let label = super::plane_contact_label(f, c);
         let sides = [c.contact_segment, c.attached_segment];
         if let Some(r) = contact(ctx, &label, &c.functions, &sides, c.span, printed.as_ref()) {
             rows.push(r);
         }
     }
     for c in &f.segment_contacts {
-        let label = format!(
-            "segment {} {} vs segment {} {}",
-            c.segment,
-            f.segment_name(c.segment).unwrap_or_default(),
-            c.contact_segment,
-            f.segment_name(c.contact_segment).unwrap_or_default()
-        );
+        let label = super::segment_contact_label(f, c);
         let sides = [c.segment, c.contact_segment];
         if let Some(r) = contact(ctx, &label, &c.functions, &sides, c.span, None) {
             rows.push(r);

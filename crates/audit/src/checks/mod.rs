@@ -59,19 +59,36 @@ pub struct ContactView<'a> {
     pub f1: Option<&'a ForceFunction>,
 }
 
+/// `plane 2 BACK PANEL.  13 DEGR vs segment 3 UT`: a plane contact as every
+/// finding names it.
+pub fn plane_contact_label(f: &AouFile, c: &atb_aou::PlaneContact) -> String {
+    format!(
+        "plane {} {} vs segment {} {}",
+        c.plane,
+        f.plane(c.plane).map(|p| p.name.as_str()).unwrap_or(""),
+        c.contact_segment,
+        f.segment_name(c.contact_segment).unwrap_or_default()
+    )
+}
+
+/// `segment 4 N vs segment 13 RLA`.
+pub fn segment_contact_label(f: &AouFile, c: &atb_aou::SegmentContact) -> String {
+    format!(
+        "segment {} {} vs segment {} {}",
+        c.segment,
+        f.segment_name(c.segment).unwrap_or_default(),
+        c.contact_segment,
+        f.segment_name(c.contact_segment).unwrap_or_default()
+    )
+}
+
 pub fn contacts<'a>(ctx: &Ctx<'a>) -> Vec<ContactView<'a>> {
     let f = ctx.file;
     let mut out = Vec::new();
     for (k, c) in f.plane_contacts.iter().enumerate() {
         let plane = f.plane(c.plane).map(|p| p.name.clone()).unwrap_or_default();
         out.push(ContactView {
-            label: format!(
-                "plane {} {} vs segment {} {}",
-                c.plane,
-                plane,
-                c.contact_segment,
-                f.segment_name(c.contact_segment).unwrap_or_default()
-            ),
+            label: plane_contact_label(f, c),
             surface: crate::surface::kind_of(&plane, ctx.t),
             functions: c.functions,
             span: c.span,
@@ -90,13 +107,7 @@ pub fn contacts<'a>(ctx: &Ctx<'a>) -> Vec<ContactView<'a>> {
     }
     for c in &f.segment_contacts {
         out.push(ContactView {
-            label: format!(
-                "segment {} {} vs segment {} {}",
-                c.segment,
-                f.segment_name(c.segment).unwrap_or_default(),
-                c.contact_segment,
-                f.segment_name(c.contact_segment).unwrap_or_default()
-            ),
+            label: segment_contact_label(f, c),
             surface: "body".into(),
             functions: c.functions,
             span: c.span,

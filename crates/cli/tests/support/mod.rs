@@ -34,24 +34,8 @@ pub fn run(args: &[&str]) -> (i32, String, String) {
 }
 
 /// A fresh temporary directory for one test.
-pub fn tmp(prefix: &str, name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("{prefix}-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("temp dir");
-    d
-}
+#[allow(unused_imports)]
+pub use atb_testkit::tmp;
 
-/// Every `.aou` of the corpus (walked) and of our synthetic case fixtures.
-pub fn all_aou() -> Vec<PathBuf> {
-    let mut out: Vec<PathBuf> = [
-        "rear-impact-demo.aou",
-        "minimal.aou",
-        "struck-by-segment-car.aou",
-        "pedestrian-moving-vehicle.aou",
-    ]
-    .iter()
-    .map(|f| repo().join("fixtures").join(f))
-    .collect();
-    out.extend(atb_testkit::corpus_files(&["aou"]));
-    out
-}
+#[allow(unused_imports)]
+pub use atb_testkit::all_aou;

@@ -41,17 +41,11 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
             mseg: at(&v, 13).i(),
             span: span0(&v),
         };
-        let mut vehicle = Vehicle {
-            title: at(&title, 0).s().trim_end().to_string(),
-            kind: VehicleKind::HalfSine,
+        let mut vehicle = Vehicle::new(
+            at(&title, 0).s().trim_end().to_string(),
             params,
-            pulse: Vec::new(),
-            spline: None,
-            linear_history: Vec::new(),
-            angular_history: Vec::new(),
-            notes: Vec::new(),
-            span: span0(&title),
-        };
+            span0(&title),
+        );
         let natab = vehicle.params.natab;
         let (at0, adt) = (vehicle.params.at0, vehicle.params.adt);
         if natab > 0 {

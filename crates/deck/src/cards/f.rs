@@ -23,23 +23,27 @@ fn no_echo() -> atb_model::f::ContactEchoTitles {
     }
 }
 
+/// The contacts an F.1.a / F.3.a array announces (negative counts are
+/// none; the sum cannot overflow).
+fn contact_count(per: &[crate::source::Val]) -> i64 {
+    per.iter()
+        .map(|v| v.i().max(0))
+        .fold(0, i64::saturating_add)
+}
+
+/// The five function slots of an F.1.b / F.3.b card (fields 5–9).
+fn slots(v: &[crate::source::Val]) -> [i64; 5] {
+    [4, 5, 6, 7, 8].map(|k| at(v, k).i())
+}
+
 pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
     src.skip_comments();
     let npl = cards.planes.len();
     let per_plane = read_array(src, "F.1.a", npl)?;
-    let total: i64 = per_plane
-        .iter()
-        .map(|v| v.i().max(0))
-        .fold(0, i64::saturating_add);
+    let total = contact_count(&per_plane);
     for _ in 0..total {
         let v = src.read("F.1.b", F1B, 11)?;
-        let fs = [
-            at(&v, 4).i(),
-            at(&v, 5).i(),
-            at(&v, 6).i(),
-            at(&v, 7).i(),
-            at(&v, 8).i(),
-        ];
+        let fs = slots(&v);
         cards.plane_contacts.push(PlaneContact {
             plane: at(&v, 0).i(),
             attached_segment: at(&v, 1).i(),
@@ -58,19 +62,10 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
     src.skip_comments();
     let nseg = cards.segments.len();
     let per_seg = read_array(src, "F.3.a", nseg)?;
-    let total: i64 = per_seg
-        .iter()
-        .map(|v| v.i().max(0))
-        .fold(0, i64::saturating_add);
+    let total = contact_count(&per_seg);
     for _ in 0..total {
         let v = src.read("F.3.b", F3B, 10)?;
-        let fs = [
-            at(&v, 4).i(),
-            at(&v, 5).i(),
-            at(&v, 6).i(),
-            at(&v, 7).i(),
-            at(&v, 8).i(),
-        ];
+        let fs = slots(&v);
         cards.segment_contacts.push(SegmentContact {
             segment: at(&v, 0).i(),
             ellipsoid: at(&v, 1).i(),

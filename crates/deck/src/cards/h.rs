@@ -25,15 +25,7 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
         src.skip_comments();
         let first = src.read(&format!("{card}.a"), H1A, 7)?;
         let ksg = at(&first, 0).i().max(0) as usize;
-        let mut req = TimeHistoryRequest {
-            card: card.into(),
-            count: ksg as i64,
-            items: Vec::new(),
-            references: Vec::new(),
-            points: Vec::new(),
-            flags: Vec::new(),
-            span: span0(&first),
-        };
+        let mut req = TimeHistoryRequest::new(card, ksg as i64, span0(&first));
         let mut push = |v: &[crate::source::Val], o: usize| {
             req.references.push(at(v, o).i());
             req.items.push(at(v, o + 1).i());
@@ -58,15 +50,7 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
         src.skip_comments();
         let ksg = src.peek_count(H4).unwrap_or(0).max(0) as usize;
         let v = src.read(card, H4, ksg.saturating_mul(2).saturating_add(1))?;
-        let mut req = TimeHistoryRequest {
-            card: card.into(),
-            count: ksg as i64,
-            items: Vec::new(),
-            references: Vec::new(),
-            points: Vec::new(),
-            flags: Vec::new(),
-            span: span0(&v),
-        };
+        let mut req = TimeHistoryRequest::new(card, ksg as i64, span0(&v));
         for k in 0..ksg {
             req.references.push(at(&v, 1 + 2 * k).i());
             req.items.push(at(&v, 2 + 2 * k).i());
@@ -80,13 +64,9 @@ pub fn read(src: &mut dyn Source, cards: &mut Cards) -> Result<()> {
         let head = peek_second(src);
         let v = src.read("H.10.b", H10B, 2 + head)?;
         cards.time_history_requests.push(TimeHistoryRequest {
-            card: "H.10".into(),
-            count: at(&v, 1).i(),
             items: v.iter().skip(2).map(|x| x.i()).collect(),
             references: vec![at(&v, 0).i()],
-            points: Vec::new(),
-            flags: Vec::new(),
-            span: span0(&v),
+            ..TimeHistoryRequest::new("H.10", at(&v, 1).i(), span0(&v))
         });
         // The group's reference origin and axes (H.10.c), kept as given.
         let line = src.peek_line().map(|l| l.text.clone()).unwrap_or_default();
